@@ -3,8 +3,11 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "blade/case_file.h"
 #include "core/constants.h"
@@ -13,7 +16,11 @@
 #include "fem/structure.h"
 #include "io/analysis_report.h"
 #include "io/modes_report.h"
+#include "io/progress.h"
+#include "io/sweep_spec.h"
 #include "solve/analysis.h"
+#include "study/sweep.h"
+#include "study/sweep_output.h"
 
 namespace rotoraero {
 
@@ -135,12 +142,92 @@ void RegisterAnalyze(CLI::App& app) {
   });
 }
 
+// Prints what a run wrote, and one warning for plots that could not be drawn.
+void ReportFiles(const SweepOutput& out) {
+  for (const auto& f : out.files) std::cout << "  wrote " << f.string() << "\n";
+  int images = 0;
+  for (const PlotResult& p : out.plots)
+    if (p.status == PlotStatus::kOk) {
+      std::cout << "  wrote " << p.png.string() << " (and .svg, .gp)\n";
+      ++images;
+    }
+  if (out.no_gnuplot)
+    std::cerr << "rotoraero: warning: gnuplot not found: data and plot scripts (.gp) written, "
+                 "no images (apt-get install gnuplot-nox)\n";
+  else if (!out.plot_warning.empty())
+    std::cerr << "rotoraero: warning: " << out.plot_warning << "\n";
+}
+
+struct SweepArgs {
+  CommonArgs common;
+  std::optional<std::string> mu;
+  std::vector<std::string> vary;
+  int jobs = 0;
+  std::string output;
+  std::optional<double> tip_mu;
+  bool no_plots = false;
+  bool no_track = false;
+};
+
+void RegisterSweep(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "sweep",
+      "Trim, response and Floquet stability at every combination of advance ratio and\n"
+      "varied case keys, in parallel; writes CSV, JSON and plots (docs/user-guide.md).");
+  auto a = std::make_shared<SweepArgs>();
+  AddCommon(cmd, &a->common);
+  cmd->add_option("--mu", a->mu, "Advance ratios: start:stop:step or a,b,c (default: the case's)")
+      ->type_name("RANGE");
+  cmd->add_option("--vary", a->vary,
+                  "Vary a case key: KEY=start:stop:step or KEY=a,b,c, e.g. blade.x_I=-0.05,0,0.05 "
+                  "(repeatable; every combination is run)")
+      ->type_name("KEY=VALUES");
+  cmd->add_option("--jobs,-j", a->jobs, "Threads (0: all cores)")
+      ->check(CLI::Range(0, 256))
+      ->capture_default_str();
+  cmd->add_option("--output,-o", a->output, "Directory for results.csv, results.json, plots")
+      ->required();
+  cmd->add_option("--tip-mu", a->tip_mu, "Advance ratio of the tip torsion plot (default: largest)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_flag("--no-plots", a->no_plots, "Write the data only");
+  cmd->add_flag("--no-track", a->no_track,
+                "Label every point alone instead of tracking modes along mu");
+  cmd->callback([a]() {
+    SweepSpec spec = ParseSweepSpec(a->mu, a->vary);
+    // Load the base case once first, so a bad file or --set is reported on its own.
+    Case base = LoadCase(a->common.case_file, a->common.sets);
+    auto load = [&](const std::vector<std::string>& overrides) {
+      std::vector<std::string> sets = a->common.sets;
+      sets.insert(sets.end(), overrides.begin(), overrides.end());
+      return LoadCase(a->common.case_file, sets);
+    };
+    const int total = static_cast<int>(spec.NumPoints());
+    Progress progress(total, "points");
+    SweepOptions opt{.jobs = a->jobs, .track = !a->no_track};
+    opt.on_point = [&](const SweepPointResult& p) {
+      if (!p.result.ok()) progress.Print("  point " + p.point.Label() + " failed: " + p.result.failure);
+      progress.Done(p.point.Label(), p.result.ok());
+    };
+    SweepResult r = RunSweep(load, spec, opt);
+    progress.Finish();
+    SweepOutput out = WriteSweepOutput(a->output, base.name, spec, r,
+                                       {.plots = !a->no_plots, .tip_mu = a->tip_mu});
+    std::cout << fmt::format("Sweep of '{}': {} points on {} threads in {}, {} failed\n\n",
+                             base.name, r.points.size(), r.jobs, FormatDuration(r.seconds),
+                             r.failed());
+    std::cout << SweepSummaryTable(spec, r) << "\n";
+    ReportFiles(out);
+    if (r.failed() > 0) g_status = 1;
+  });
+}
+
 }  // namespace
 
 void RegisterCommands(CLI::App& app) {
   RegisterModes(app);
   RegisterTrim(app);
   RegisterAnalyze(app);
+  RegisterSweep(app);
 }
 
 int ExitStatus() { return g_status; }

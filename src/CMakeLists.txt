@@ -1,5 +1,5 @@
 # One library per concern; dependencies run one way:
-# core -> blade -> fem, aero -> model -> solve -> io -> apps.
+# core -> blade -> fem, aero -> model -> solve -> io -> study -> apps.
 function(rotoraero_library name)
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cc)
   if(_srcs)
@@ -12,7 +12,7 @@ function(rotoraero_library name)
   add_library(rotoraero::${name} ALIAS rotoraero_${name})
 endfunction()
 
-foreach(lib core blade fem aero model solve io)
+foreach(lib core blade fem aero model solve io study)
   rotoraero_library(${lib})
 endforeach()
 
@@ -32,3 +32,4 @@ rotoraero_link(aero rotoraero::core)
 rotoraero_link(model rotoraero::fem rotoraero::aero)
 rotoraero_link(solve rotoraero::model SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared Threads::Threads)
 rotoraero_link(io rotoraero::solve nlohmann_json::nlohmann_json)
+rotoraero_link(study rotoraero::io)

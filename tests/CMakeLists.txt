@@ -8,7 +8,7 @@ foreach(_t ${_tests})
   get_filename_component(_dir ${_t} DIRECTORY)
   get_filename_component(_concern ${_dir} NAME)
   add_executable(${_name} ${_t})
-  target_link_libraries(${_name} PRIVATE rotoraero::io GTest::gtest_main GTest::gmock)
+  target_link_libraries(${_name} PRIVATE rotoraero::study GTest::gtest_main GTest::gmock)
   target_include_directories(${_name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${_name} PRIVATE ROTORAERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              ROTORAERO_BINARY="$<TARGET_FILE:rotoraero>")

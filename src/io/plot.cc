@@ -67,6 +67,7 @@ std::optional<std::string> MissingColumn(const PlotSpec& spec,
                                          const std::vector<std::string>& columns) {
   auto missing = [&](const std::string& c) { return ColumnIndex(columns, c) == 0; };
   if (missing(spec.x)) return spec.x;
+  if (!spec.x_tic_labels.empty() && missing(spec.x_tic_labels)) return spec.x_tic_labels;
   for (const PlotSeries& s : spec.series) {
     if (missing(s.y)) return s.y;
     for (const PlotFilter& f : s.where) {
@@ -112,6 +113,9 @@ std::string WithStyle(SeriesStyle style, int line_style) {
       return fmt::format("with points ls {}", line_style);
     case SeriesStyle::kDashed:
       return fmt::format("with lines ls {} dt 2", line_style);
+    case SeriesStyle::kBoxes:
+      return fmt::format("with boxes ls {} fillstyle solid 0.8 border lc rgb '#404040'",
+                         line_style);
   }
   return "";
 }
@@ -285,7 +289,15 @@ std::string GnuplotScript(const PlotSpec& spec, const std::string& data_file,
   s += "set key outside right top spacing 1.3\n";
   s += "set border lw 1.2\n";
   s += "set tics nomirror out\n";
-  s += "set mxtics\nset mytics\n\n";
+  s += spec.x_tic_labels.empty() ? "set mxtics\nset mytics\n" : "set mytics\n";
+  if (spec.x_min || spec.x_max)
+    s += fmt::format("set xrange [{}:{}]\n", spec.x_min ? FormatDouble(*spec.x_min) : "*",
+                     spec.x_max ? FormatDouble(*spec.x_max) : "*");
+  if (spec.y_min) s += fmt::format("set yrange [{}:*]\n", FormatDouble(*spec.y_min));
+  if (spec.x_tic > 0) s += fmt::format("set xtics {}\n", FormatDouble(spec.x_tic));
+  if (spec.x_log) s += "set logscale x\nset format x '1e%L'\n";
+  if (!spec.x_tic_labels.empty()) s += "set boxwidth 0.6\nset xtics rotate by -20\n";
+  s += "\n";
 
   for (size_t i = 0; i < spec.series.size(); ++i) {
     s += fmt::format("set style line {} lc rgb '{}' lw 2 pt {} ps 1.2\n", i + 1,
@@ -315,7 +327,11 @@ std::string GnuplotScript(const PlotSpec& spec, const std::string& data_file,
       }
       y_expr = condition + " ? " + y_expr + " : NaN";
     }
-    items.push_back(fmt::format("data skip 1 using (column({})):({}) {} {}", x, y_expr,
+    const std::string tics =
+        spec.x_tic_labels.empty()
+            ? ""
+            : fmt::format(":xtic(strcol({}))", ColumnIndex(columns, spec.x_tic_labels));
+    items.push_back(fmt::format("data skip 1 using (column({})):({}){} {} {}", x, y_expr, tics,
                                 WithStyle(series.style, static_cast<int>(i) + 1),
                                 series.title.empty() ? "notitle" : "title " + Quote(series.title)));
   }

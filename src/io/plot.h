@@ -18,7 +18,7 @@ struct PlotFilter {
   std::string value;
 };
 
-enum class SeriesStyle { kLinesPoints, kLines, kPoints, kDashed };
+enum class SeriesStyle { kLinesPoints, kLines, kPoints, kDashed, kBoxes };
 
 // One curve: column `y` against the plot's x column, over the rows matching every filter.
 // Rows must be ordered by x within a series; other rows may come in between. Rows whose
@@ -41,6 +41,11 @@ struct PlotSpec {
   PlotAxis x_axis;
   PlotAxis y_axis;
   std::vector<PlotSeries> series;
+  std::optional<double> x_min, x_max;  // x range (default: gnuplot's)
+  double x_tic = 0.0;                  // x tic spacing (0: gnuplot's)
+  bool x_log = false;                  // logarithmic x axis
+  std::string x_tic_labels;            // column whose text labels the x tics (bar charts)
+  std::optional<double> y_min;         // y range lower end (default: gnuplot's)
   bool zero_line = false;       // dashed y = 0, kept in the y range
   bool shade_unstable = false;  // light fill over y > 0, with a legend entry
   std::string unstable_title = "unstable";

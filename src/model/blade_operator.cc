@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/phase_timer.h"
+
 namespace rotoraero {
 
 namespace {
@@ -123,6 +125,7 @@ void BladeOperator::Coefficients(double psi, const OperatingPoint& op,
                                  const std::vector<std::array<Jet<T>, kNumFields>>& fields,
                                  std::vector<std::array<T, kNumFields>>* coeffs,
                                  const OperatorTerms& terms) const {
+  PhaseScope phase(Phase::kStructural);
   const int ns = mesh_.num_stations();
   const double cbt = std::cos(mesh_.precone()), sbt = std::sin(mesh_.precone());
   const double e = mesh_.root_offset();
@@ -170,6 +173,7 @@ void BladeOperator::Coefficients(double psi, const OperatingPoint& op,
       }
     }
     if (terms.aerodynamic && aero_ && air_density_ > 0.0) {
+      PhaseScope aero_phase(Phase::kAerodynamic);
       SectionKinematics<T> k = AeroKinematics(psi, op, g, f, u[g]);
       SectionLoads<T> l = aero_->Loads(k, {mesh_.chord(), st.x_A}, air_density_);
       for (int i = 0; i < 3; ++i)

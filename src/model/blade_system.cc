@@ -5,6 +5,7 @@
 
 #include "aero/quasi_steady.h"
 #include "core/error.h"
+#include "core/phase_timer.h"
 
 namespace rotoraero {
 
@@ -130,6 +131,7 @@ void BladeSystem::Residual(double psi, const Eigen::VectorXd& y, const Eigen::Ve
 void BladeSystem::Evaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                            Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
                            Eigen::MatrixXd* dFdqdot) const {
+  PhaseScope phase(Phase::kProjection);
   const int n = n_;
   Eigen::VectorXd y = q.head(n), yd = q.tail(n), ydd = qdot.tail(n);
   const bool jac = dFdq || dFdqdot;

@@ -1,6 +1,5 @@
 #include "solve/analysis.h"
 
-#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -13,8 +12,11 @@ namespace rotoraero {
 
 namespace {
 
-double Seconds(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+// Runs `f` in phase `p`.
+template <class F>
+auto InPhase(Phase p, F&& f) {
+  PhaseScope scope(p);
+  return f();
 }
 
 // The first uncoupled rotating flap frequency of the case's blade at zero pitch.
@@ -25,10 +27,9 @@ double FlapFrequency(const Structure& s) {
 
 // Records the trim and, if it converged, the operating point it gives; false (with the
 // failure set) otherwise.
-bool TakeTrim(TrimResult trim, double mu, double seconds, AnalysisResult* r) {
+bool TakeTrim(TrimResult trim, double mu, AnalysisResult* r) {
   r->mu = mu;
   r->trim = std::move(trim);
-  r->times.trim = seconds;
   if (!r->trim.converged) {
     r->failure = "trim did not converge: " + r->trim.message;
     return false;
@@ -40,6 +41,38 @@ bool TakeTrim(TrimResult trim, double mu, double seconds, AnalysisResult* r) {
 
 }  // namespace
 
+std::vector<IdentifiedMode> LabelModes(const std::vector<FloquetExponent>& exponents,
+                                       const ModeReference& reference,
+                                       const std::vector<IdentifiedMode>* previous) {
+  // Displacement content only: in mass-normalized modal coordinates |a_r|^2 is the
+  // share of kinetic energy at the mode's own frequency; dividing velocities by the
+  // reference frequencies would inflate low-frequency references (docs/theory.md).
+  ModeIdentificationOptions mo;
+  mo.use_velocity = false;
+  std::vector<IdentifiedMode> modes = previous && !previous->empty()
+                                          ? TrackModes(*previous, exponents, reference, mo)
+                                          : IdentifyModes(exponents, reference, mo);
+  // A complex pair whose frequency locks onto j/2 per rev splits into two real
+  // multipliers; both belong to the same mode, so the second takes the first's label.
+  for (IdentifiedMode& m : modes) {
+    if (!m.label.empty() || !m.is_real) continue;
+    for (const IdentifiedMode& other : modes)
+      if (&other != &m && other.is_real && !other.label.empty() &&
+          std::abs(other.omega_principal - m.omega_principal) < 1e-12) {
+        m.label = other.label;
+        m.type = other.type;
+        m.reference = other.reference;
+        m.participation = m.participations(m.reference);
+        m.omega = other.omega;
+        m.ambiguous = true;
+        m.note = "real multiplier pair of " + other.label + " (frequency locked at " +
+                 fmt::format("{:g}", other.omega) + "/rev)";
+        break;
+      }
+  }
+  return modes;
+}
+
 TrimResult TrimCase(const Case& c, const Structure& s, double mu) {
   if (c.rotor.lock_number <= 0.0)
     throw InputError(c.source, "rotor.lock_number",
@@ -49,51 +82,25 @@ TrimResult TrimCase(const Case& c, const Structure& s, double mu) {
   return TrimRigidBlade(rotor, mu, c.trim);
 }
 
-AnalysisResult Analyze(const Case& c, const Structure& s, double mu,
-                       const AnalysisOptions& options) {
-  AnalysisResult r;
-  auto t0 = std::chrono::steady_clock::now();
-  if (!TakeTrim(TrimCase(c, s, mu), mu, Seconds(t0), &r)) return r;
+namespace {
 
-  t0 = std::chrono::steady_clock::now();
+void AnalyzeElastic(const Case& c, const Structure& s, double mu,
+                    const AnalysisOptions& options, AnalysisResult* out) {
+  AnalysisResult& r = *out;
+  if (!TakeTrim(InPhase(Phase::kTrim, [&] { return TrimCase(c, s, mu); }), mu, &r)) return;
+
   // Modes at the trimmed collective (Celi & Friedmann), then the blade system.
-  auto system = MakeBladeSystem(c, s, r.point, SystemOptionsFrom(c.solution), &r.basis_modes);
-  r.times.modes = Seconds(t0);
-
-  t0 = std::chrono::steady_clock::now();
-  r.response = SolvePeriodicResponse(*system, QuasilinearizationOptionsFrom(c.solution));
-  r.times.solve = Seconds(t0);
+  auto system = InPhase(Phase::kModes, [&] {
+    return MakeBladeSystem(c, s, r.point, SystemOptionsFrom(c.solution), &r.basis_modes);
+  });
+  r.response = InPhase(Phase::kSolver, [&] {
+    return SolvePeriodicResponse(*system, QuasilinearizationOptionsFrom(c.solution));
+  });
   if (!r.response.converged) r.failure = "quasilinearization: " + r.response.message;
 
-  if (!r.response.exponents().empty()) {
-    ModeReference ref = system->Modes();
-    // Displacement content only: in mass-normalized modal coordinates |a_r|^2 is the
-    // share of kinetic energy at the mode's own frequency; dividing velocities by the
-    // reference frequencies would inflate low-frequency references (docs/theory.md).
-    ModeIdentificationOptions mo;
-    mo.use_velocity = false;
-    r.modes = options.previous && !options.previous->empty()
-                  ? TrackModes(*options.previous, r.response.exponents(), ref, mo)
-                  : IdentifyModes(r.response.exponents(), ref, mo);
-    // A complex pair whose frequency locks onto j/2 per rev splits into two real
-    // multipliers; both belong to the same mode, so the second takes the first's label.
-    for (IdentifiedMode& m : r.modes) {
-      if (!m.label.empty() || !m.is_real) continue;
-      for (const IdentifiedMode& other : r.modes)
-        if (&other != &m && other.is_real && !other.label.empty() &&
-            std::abs(other.omega_principal - m.omega_principal) < 1e-12) {
-          m.label = other.label;
-          m.type = other.type;
-          m.reference = other.reference;
-          m.participation = m.participations(m.reference);
-          m.omega = other.omega;
-          m.ambiguous = true;
-          m.note = "real multiplier pair of " + other.label + " (frequency locked at " +
-                   fmt::format("{:g}", other.omega) + "/rev)";
-          break;
-        }
-    }
-  }
+  r.reference = system->Modes();
+  if (!r.response.exponents().empty())
+    r.modes = LabelModes(r.response.exponents(), r.reference, options.previous);
 
   // Tip response.
   const Mesh& mesh = s.mesh;
@@ -112,30 +119,27 @@ AnalysisResult Analyze(const Case& c, const Structure& s, double mu,
       r.tip.torsion_deg.push_back(rp.dot(y) * kRadToDeg);
     }
   }
-  return r;
 }
 
-AnalysisResult AnalyzeRigidFlap(const Case& c, double mu) {
-  if (c.model.lock_number <= 0.0)
-    throw InputError(c.source, "model.lock_number",
-                     "trim needs air: the Lock number must be > 0, got 0");
-  AnalysisResult r;
-  auto t0 = std::chrono::steady_clock::now();
+void AnalyzeRigid(const Case& c, double mu, AnalysisResult* out) {
+  AnalysisResult& r = *out;
   RotorProperties rotor = c.rotor;
   rotor.lock_number = c.model.lock_number;
-  TrimResult trim =
-      TrimRigidBlade(RigidBladeRotorFromCase(rotor, c.model.flap_frequency), mu, c.trim);
-  if (!TakeTrim(std::move(trim), mu, Seconds(t0), &r)) return r;
+  TrimResult trim = InPhase(Phase::kTrim, [&] {
+    return TrimRigidBlade(RigidBladeRotorFromCase(rotor, c.model.flap_frequency), mu, c.trim);
+  });
+  if (!TakeTrim(std::move(trim), mu, &r)) return;
   Case at = c;
   at.flight.mu = mu;
   RigidFlap system(at, {.theta0 = r.trim.theta0, .theta1c = r.trim.theta1c,
                         .theta1s = r.trim.theta1s, .twist = 0.0, .inflow = r.trim.lambda});
-  t0 = std::chrono::steady_clock::now();
-  r.response = SolvePeriodicResponse(system, QuasilinearizationOptionsFrom(c.solution));
-  r.times.solve = Seconds(t0);
+  r.response = InPhase(Phase::kSolver, [&] {
+    return SolvePeriodicResponse(system, QuasilinearizationOptionsFrom(c.solution));
+  });
   if (!r.response.converged) r.failure = "quasilinearization: " + r.response.message;
+  r.reference = system.Modes();
   if (!r.response.exponents().empty())
-    r.modes = IdentifyModes(r.response.exponents(), system.Modes());
+    r.modes = IdentifyModes(r.response.exponents(), r.reference);
   if (!r.response.response.empty()) {
     for (int i = 0; i < 73; ++i) {
       double psi = 2 * kPi * i / 72;
@@ -145,6 +149,27 @@ AnalysisResult AnalyzeRigidFlap(const Case& c, double mu) {
       r.tip.torsion_deg.push_back(0.0);
     }
   }
+}
+
+}  // namespace
+
+AnalysisResult Analyze(const Case& c, const Structure& s, double mu,
+                       const AnalysisOptions& options) {
+  AnalysisResult r;
+  PhaseProfiler profiler;
+  AnalyzeElastic(c, s, mu, options, &r);
+  r.times = profiler.times();
+  return r;
+}
+
+AnalysisResult AnalyzeRigidFlap(const Case& c, double mu) {
+  if (c.model.lock_number <= 0.0)
+    throw InputError(c.source, "model.lock_number",
+                     "trim needs air: the Lock number must be > 0, got 0");
+  AnalysisResult r;
+  PhaseProfiler profiler;
+  AnalyzeRigid(c, mu, &r);
+  r.times = profiler.times();
   return r;
 }
 

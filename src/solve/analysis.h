@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "blade/case.h"
+#include "core/phase_timer.h"
 #include "fem/structure.h"
 #include "model/blade_system.h"
 #include "solve/mode_identification.h"
@@ -15,13 +16,6 @@
 #include "solve/trim.h"
 
 namespace rotoraero {
-
-// Timers of the phases of Celi & Friedmann's Fig. 2 (seconds, summed over the run).
-struct PhaseTimes {
-  double modes = 0.0;       // modes, basis (part of "other")
-  double trim = 0.0;
-  double solve = 0.0;       // quasilinearization and Floquet in total
-};
 
 // Tip response over one period.
 struct TipResponse {
@@ -34,10 +28,11 @@ struct AnalysisResult {
   TrimResult trim;
   OperatingPoint point;
   std::vector<Mode> basis_modes;  // the modes of the basis (coupled or uncoupled)
+  ModeReference reference;        // what the exponents are labelled against
   QuasilinearizationReport response;
   std::vector<IdentifiedMode> modes;  // labelled exponents of the converged linearization
   TipResponse tip;
-  PhaseTimes times;
+  PhaseTimes times;  // exclusive CPU time by phase of this analysis (Celi & Friedmann Fig. 2)
   bool ok() const { return trim.converged && response.converged; }
   std::string failure;  // why not ok
 };
@@ -52,6 +47,14 @@ struct AnalysisOptions {
 // The rigid-blade trim takes the blade's uncoupled first flap frequency.
 AnalysisResult Analyze(const Case& c, const Structure& s, double mu,
                        const AnalysisOptions& options = {});
+
+// Labels the exponents of a converged linearization: from `reference` alone, or by
+// tracking `previous` (a neighbouring point of a sweep) when given and not empty. The
+// two real multipliers of a mode whose frequency locks onto j/2 per rev both take its
+// label.
+std::vector<IdentifiedMode> LabelModes(const std::vector<FloquetExponent>& exponents,
+                                       const ModeReference& reference,
+                                       const std::vector<IdentifiedMode>* previous = nullptr);
 
 // The trim alone.
 TrimResult TrimCase(const Case& c, const Structure& s, double mu);

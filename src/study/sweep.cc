@@ -1,0 +1,108 @@
+#include "study/sweep.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "core/error.h"
+#include "fem/structure.h"
+
+namespace rotoraero {
+
+namespace {
+
+double Since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+int SweepResult::failed() const {
+  return static_cast<int>(std::count_if(points.begin(), points.end(),
+                                        [](const SweepPointResult& p) { return !p.result.ok(); }));
+}
+
+int ResolveJobs(int jobs) {
+  if (jobs > 0) return jobs;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+void ParallelFor(int n, int jobs, const std::function<void(int)>& fn) {
+  std::vector<std::exception_ptr> errors(std::max(n, 0));
+  std::atomic<int> next{0};
+  auto work = [&] {
+    for (int i = next++; i < n; i = next++) {
+      try {
+        fn(i);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  const int threads = std::min(std::max(jobs, 1), std::max(n, 1));
+  if (threads <= 1) {
+    work();
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(work);
+    for (auto& t : pool) t.join();
+  }
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+SweepResult RunSweep(const std::function<Case(const std::vector<std::string>&)>& load,
+                     const SweepSpec& spec, const SweepOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SweepResult out;
+  out.jobs = ResolveJobs(options.jobs);
+  std::vector<SweepPoint> points = spec.Points();
+  const int n = static_cast<int>(points.size());
+  out.points.resize(n);
+  for (int i = 0; i < n; ++i) {
+    out.points[i].point = points[i];
+    out.points[i].input = load(points[i].Overrides());
+  }
+
+  // Lines of constant non-mu values: consecutive points (mu is innermost).
+  const int per_line = std::max<int>(1, static_cast<int>(spec.mu.size()));
+  const int lines = (n + per_line - 1) / per_line;
+  std::vector<std::optional<Structure>> structures(lines);
+  ParallelFor(lines, out.jobs, [&](int l) {
+    const Case& c = out.points[l * per_line].input;
+    if (c.model.type == ModelType::kElasticBlade) structures[l].emplace(BuildStructure(c));
+  });
+
+  ParallelFor(n, out.jobs, [&](int i) {
+    SweepPointResult& p = out.points[i];
+    const auto ti = std::chrono::steady_clock::now();
+    const double mu = p.input.flight.mu;
+    if (p.input.model.type == ModelType::kRigidFlap) {
+      p.result = AnalyzeRigidFlap(p.input, mu);
+    } else {
+      p.result = Analyze(p.input, *structures[i / per_line], mu, {.tip_points = options.tip_points});
+    }
+    p.seconds = Since(ti);
+    if (options.on_point) options.on_point(p);
+  });
+
+  if (options.track) {
+    for (int l = 0; l < lines; ++l) {
+      const std::vector<IdentifiedMode>* previous = nullptr;
+      for (int i = l * per_line; i < std::min(n, (l + 1) * per_line); ++i) {
+        AnalysisResult& r = out.points[i].result;
+        if (r.response.exponents().empty()) continue;
+        if (previous) r.modes = LabelModes(r.response.exponents(), r.reference, previous);
+        if (r.ok()) previous = &r.modes;
+      }
+    }
+  }
+  out.seconds = Since(t0);
+  return out;
+}
+
+}  // namespace rotoraero
