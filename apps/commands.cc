@@ -1,5 +1,6 @@
 #include "apps/commands.h"
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -19,6 +20,7 @@
 #include "io/progress.h"
 #include "io/sweep_spec.h"
 #include "solve/analysis.h"
+#include "study/paper.h"
 #include "study/sweep.h"
 #include "study/sweep_output.h"
 
@@ -199,17 +201,24 @@ void RegisterSweep(CLI::App& app) {
     auto load = [&](const std::vector<std::string>& overrides) {
       std::vector<std::string> sets = a->common.sets;
       sets.insert(sets.end(), overrides.begin(), overrides.end());
-      return LoadCase(a->common.case_file, sets);
+      try {
+        return LoadCase(a->common.case_file, sets);
+      } catch (const InputError& e) {
+        std::string point;
+        for (const auto& o : overrides) point += (point.empty() ? "" : ", ") + o;
+        throw InputError(std::string(e.what()) + " (sweep point: " + point + ")");
+      }
     };
-    const int total = static_cast<int>(spec.NumPoints());
-    Progress progress(total, "points");
+    std::optional<Progress> progress;
     SweepOptions opt{.jobs = a->jobs, .track = !a->no_track};
+    opt.on_start = [&](int total) { progress.emplace(total, "points"); };
     opt.on_point = [&](const SweepPointResult& p) {
-      if (!p.result.ok()) progress.Print("  point " + p.point.Label() + " failed: " + p.result.failure);
-      progress.Done(p.point.Label(), p.result.ok());
+      if (!p.result.ok())
+        progress->Print("  point " + p.point.Label() + " failed: " + p.result.failure);
+      progress->Done(p.point.Label(), p.result.ok());
     };
     SweepResult r = RunSweep(load, spec, opt);
-    progress.Finish();
+    progress->Finish();
     SweepOutput out = WriteSweepOutput(a->output, base.name, spec, r,
                                        {.plots = !a->no_plots, .tip_mu = a->tip_mu});
     std::cout << fmt::format("Sweep of '{}': {} points on {} threads in {}, {} failed\n\n",
@@ -221,9 +230,49 @@ void RegisterSweep(CLI::App& app) {
   });
 }
 
+void RegisterPaper(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "paper",
+      "Recompute Celi & Friedmann (1988): Table 1 and Figures 1 to 12 from the shipped\n"
+      "baselines, with CSV data, plots and DIR/REPORT.md comparing each with the paper.");
+  auto only = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>("paper");
+  auto jobs = std::make_shared<int>(0);
+  auto no_plots = std::make_shared<bool>(false);
+  cmd->add_option("--only", *only, "Items to run, e.g. table1,fig4,fig5 (default: all)")
+      ->type_name("LIST");
+  cmd->add_option("--output,-o", *out, "Directory for REPORT.md, data and plots")
+      ->capture_default_str();
+  cmd->add_option("--jobs,-j", *jobs, "Threads (0: all cores)")
+      ->check(CLI::Range(0, 256))
+      ->capture_default_str();
+  cmd->add_flag("--no-plots", *no_plots, "Write the data and report without images");
+  cmd->callback([=]() {
+    PaperOptions opt{.output = *out, .items = ParsePaperItems(*only), .jobs = *jobs,
+                     .plots = !*no_plots};
+    Progress progress(PaperAnalysisCount(opt.items), "analyses");
+    opt.on_point = [&](const std::string& label, bool ok) {
+      if (!ok) progress.Print("  " + label + " failed");
+      progress.Done(label, ok);
+    };
+    PaperSummary s = RunPaper(opt);
+    progress.Finish();
+    std::cout << fmt::format("Celi & Friedmann (1988): {} analyses on {} threads in {}, {} failed\n",
+                             s.analyses, s.jobs, FormatDuration(s.seconds), s.failed);
+    std::cout << "  report: " << (std::filesystem::path(*out) / "REPORT.md").string() << "\n";
+    if (s.no_gnuplot)
+      std::cerr << "rotoraero: warning: gnuplot not found: data and plot scripts (.gp) written, "
+                   "no images (apt-get install gnuplot-nox)\n";
+    else if (!s.plot_warning.empty())
+      std::cerr << "rotoraero: warning: " << s.plot_warning << "\n";
+    if (s.failed > 0) g_status = 1;
+  });
+}
+
 }  // namespace
 
 void RegisterCommands(CLI::App& app) {
+  RegisterPaper(app);
   RegisterModes(app);
   RegisterTrim(app);
   RegisterAnalyze(app);

@@ -33,3 +33,14 @@ rotoraero_link(model rotoraero::fem rotoraero::aero)
 rotoraero_link(solve rotoraero::model SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared Threads::Threads)
 rotoraero_link(io rotoraero::solve nlohmann_json::nlohmann_json)
 rotoraero_link(study rotoraero::io)
+
+# The paper's baseline case files, compiled into `rotoraero paper` so it runs from any
+# directory (src/study/baseline_cases.h.in).
+file(READ ${PROJECT_SOURCE_DIR}/cases/stiff-inplane.toml ROTORAERO_STIFF_INPLANE_TOML)
+file(READ ${PROJECT_SOURCE_DIR}/cases/soft-inplane.toml ROTORAERO_SOFT_INPLANE_TOML)
+configure_file(study/baseline_cases.h.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/study/baseline_cases.h @ONLY)
+target_include_directories(rotoraero_study PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${PROJECT_SOURCE_DIR}/cases/stiff-inplane.toml
+             ${PROJECT_SOURCE_DIR}/cases/soft-inplane.toml)

@@ -14,7 +14,7 @@ std::string_view PhaseName(Phase p) {
     case Phase::kStructural: return "structural and inertia";
     case Phase::kAerodynamic: return "aerodynamic";
     case Phase::kProjection: return "modal projection";
-    case Phase::kSolver: return "ODE, Floquet and overhead";
+    case Phase::kSolver: return "ODE and Floquet";
     case Phase::kCount: break;
   }
   return "?";

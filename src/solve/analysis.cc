@@ -31,7 +31,7 @@ bool TakeTrim(TrimResult trim, double mu, AnalysisResult* r) {
   r->mu = mu;
   r->trim = std::move(trim);
   if (!r->trim.converged) {
-    r->failure = "trim did not converge: " + r->trim.message;
+    r->failure = "trim: " + r->trim.message;
     return false;
   }
   r->point = {.theta0 = r->trim.theta0, .theta1c = r->trim.theta1c,

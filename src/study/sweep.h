@@ -28,6 +28,8 @@ struct SweepOptions {
   // its line (mu ascending); false: every point labelled alone from its reference modes.
   bool track = true;
   int tip_points = 73;
+  // Called once, with the number of points, after every case loaded and before any work.
+  std::function<void(int)> on_start;
   // Called once per point as it finishes, from the worker threads, in any order.
   std::function<void(const SweepPointResult&)> on_point;
 };

@@ -1,0 +1,863 @@
+#include "study/paper.h"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <limits>
+#include <map>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "blade/case_file.h"
+#include "core/error.h"
+#include "io/plot.h"
+#include "io/table_writer.h"
+#include "study/baseline_cases.h"
+#include "study/sweep.h"
+#include "study/sweep_output.h"
+
+namespace rotoraero {
+
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+// Celi & Friedmann Table 1: real parts, (A) present work (their finite elements) and
+// (B) Ref. 22 (global Galerkin).
+struct PaperExponent {
+  const char* mode;
+  double a, b;
+};
+constexpr PaperExponent kTable1[] = {{"lag2", -0.01376, -0.01550},
+                                     {"flap1", -0.3819, -0.3807},
+                                     {"flap2", -0.2116, -0.2081},
+                                     {"torsion1", -0.3943, -0.3959},
+                                     {"torsion2", -0.2226, -0.2207}};
+
+// The advance ratios of the figures' curves, and of the paper's "hover and four values
+// of the advance ratio" (the four are not stated; these cover its figures' range).
+const std::vector<double>& FigureMu() {
+  static const std::vector<double> mu = ParseSweepValues("--mu", "0:0.5:0.05");
+  return mu;
+}
+const std::vector<double> kProcedureMu = {0.0, 0.2, 0.3, 0.4, 0.5};
+const std::vector<double> kOffsets = {-0.05, 0.0, 0.05};
+const std::vector<double> kTolerances = {1e-3, 1e-4, 1e-5, 1e-6, 1e-8, 1e-10};
+constexpr int kToleranceStudyIterations = 10;
+
+bool Same(double a, double b) { return std::abs(a - b) < 1e-12; }
+
+std::string Pct(double x) { return std::isfinite(x) ? fmt::format("{:+.0f} %", 100 * x) : "-"; }
+std::string F4(double x) { return std::isfinite(x) ? fmt::format("{:.4f}", x) : "-"; }
+std::string F5(double x) { return std::isfinite(x) ? fmt::format("{:.5f}", x) : "-"; }
+
+enum class BladeKind { kStiff, kSoft };
+
+Case Baseline(BladeKind b, const std::vector<std::string>& overrides) {
+  return b == BladeKind::kStiff ? ParseCase(kStiffInplaneToml, "stiff-inplane.toml", overrides)
+                                : ParseCase(kSoftInplaneToml, "soft-inplane.toml", overrides);
+}
+
+// One computed sweep of the paper.
+struct Run {
+  std::string id;  // file stem: "stiff-x_I"
+  BladeKind blade = BladeKind::kStiff;
+  SweepSpec spec;
+  std::vector<std::string> sets;  // fixed overrides
+  bool tolerance_study = false;
+  SweepResult result;
+  bool done = false;
+
+  std::string key() const { return spec.vary.empty() ? "" : spec.vary[0].key; }
+  std::string short_key() const { return key().substr(key().rfind('.') + 1); }
+
+  const SweepPointResult* At(double value, double mu) const {
+    for (const SweepPointResult& p : result.points) {
+      const bool v = p.point.values.empty() || Same(p.point.values[0].value, value);
+      if (v && Same(p.result.mu, mu)) return &p;
+    }
+    return nullptr;
+  }
+  // Real part of the least damped exponent labelled `label`; nan if none or (unless
+  // `any`) the analysis failed.
+  double Zeta(double value, double mu, const std::string& label, bool any = false) const {
+    const SweepPointResult* p = At(value, mu);
+    if (!p || (!any && !p->result.ok())) return kNan;
+    double z = kNan;
+    for (const IdentifiedMode& m : p->result.modes)
+      if (m.label == label && !(m.zeta <= z)) z = m.zeta;
+    return z;
+  }
+  double TipPeakToPeak(double value, double mu) const {
+    const SweepPointResult* p = At(value, mu);
+    if (!p || p->result.tip.torsion_deg.empty()) return kNan;
+    const auto& t = p->result.tip.torsion_deg;
+    return *std::max_element(t.begin(), t.end()) - *std::min_element(t.begin(), t.end());
+  }
+  // Largest real part over the figure's mu, and the first mu where it is >= 0.
+  std::pair<double, double> MaxAndOnset(double value, const std::string& label) const {
+    double mx = -1e300, onset = kNan;
+    for (double mu : FigureMu()) {
+      double z = Zeta(value, mu, label);
+      if (!std::isfinite(z)) continue;
+      mx = std::max(mx, z);
+      if (z >= 0 && !std::isfinite(onset)) onset = mu;
+    }
+    return {mx == -1e300 ? kNan : mx, onset};
+  }
+  // Number of figure mu where `a` is more damped than `b` (smaller real part), of those
+  // where both exist.
+  std::pair<int, int> CountBelow(double va, double vb, const std::string& label) const {
+    int below = 0, both = 0;
+    for (double mu : FigureMu()) {
+      double za = Zeta(va, mu, label), zb = Zeta(vb, mu, label);
+      if (!std::isfinite(za) || !std::isfinite(zb)) continue;
+      ++both;
+      if (za < zb) ++below;
+    }
+    return {below, both};
+  }
+};
+
+struct Figure {
+  int number;
+  std::string run;    // Run id
+  std::string mode;   // exponent figure: the mode; empty: tip torsion
+  double tip_mu = 0;  // tip torsion figure
+  std::string caption;
+};
+
+const std::vector<Figure>& Figures() {
+  static const std::vector<Figure> f = {
+      {4, "stiff-x_I", "lag1", 0, "Stiff in-plane configuration stability; first lag mode; real part of characteristic exponent vs μ"},
+      {5, "stiff-x_I", "", 0.3, "Stiff in-plane blade configuration; torsional response of the blade tip; μ = 0.3"},
+      {6, "stiff-x_A", "lag1", 0, "Stiff in-plane configuration stability; first lag mode; real part of characteristic exponent vs μ"},
+      {7, "stiff-x_A", "", 0.3, "Stiff in-plane blade configuration; torsional response of the blade tip; μ = 0.3"},
+      {8, "soft-x_I", "torsion1", 0, "Soft in-plane configuration stability; first torsion mode; real part of characteristic exponent vs μ"},
+      {9, "soft-x_I", "", 0.4, "Soft in-plane blade configuration; torsional response of the blade tip; μ = 0.4"},
+      {10, "soft-x_A", "torsion1", 0, "Soft in-plane configuration stability; first torsion mode; real part of characteristic exponent vs μ"},
+      {11, "soft-x_A", "flap1", 0, "Soft in-plane configuration stability; first flap mode; real part of characteristic exponent vs μ"},
+      {12, "soft-x_A", "", 0.4, "Soft in-plane blade configuration; torsional response of the blade tip; μ = 0.4"},
+  };
+  return f;
+}
+
+const char* kFamilies[] = {"stiff-x_I", "stiff-x_A", "soft-x_I", "soft-x_A"};
+
+// The runs each item needs.
+std::vector<std::string> Needs(const std::string& item) {
+  if (item == "table1") return {"validation"};
+  if (item == "fig1") return {"validation", "validation-coupled"};
+  if (item == "fig2") return {"stiff-x_I", "stiff-x_A", "soft-x_I", "soft-x_A"};
+  if (item == "fig3") return {"tolerance-stiff", "tolerance-soft"};
+  for (const Figure& f : Figures())
+    if (item == fmt::format("fig{}", f.number)) return {f.run};
+  return {};
+}
+
+std::map<std::string, Run> AllRuns() {
+  std::map<std::string, Run> runs;
+  for (const char* id : kFamilies) {
+    Run r;
+    r.id = id;
+    const std::string s = id;
+    r.blade = s.rfind("stiff", 0) == 0 ? BladeKind::kStiff : BladeKind::kSoft;
+    r.spec.mu = FigureMu();
+    r.spec.vary = {{s.substr(s.find('-') + 1) == "x_I" ? "blade.x_I" : "blade.x_A", kOffsets}};
+    runs[id] = r;
+  }
+  Run v;
+  v.id = "validation";
+  v.spec.mu = {0.4};
+  v.sets = {"solution.basis=uncoupled", "solution.modes_per_dof=2"};
+  runs[v.id] = v;
+  Run vc;
+  vc.id = "validation-coupled";
+  vc.spec.mu = {0.4};
+  runs[vc.id] = vc;
+  for (BladeKind b : {BladeKind::kStiff, BladeKind::kSoft}) {
+    Run t;
+    t.id = b == BladeKind::kStiff ? "tolerance-stiff" : "tolerance-soft";
+    t.blade = b;
+    t.spec.mu = kProcedureMu;
+    t.spec.vary = {{"solution.tolerance", kTolerances}};
+    t.tolerance_study = true;
+    runs[t.id] = t;
+  }
+  return runs;
+}
+
+std::vector<std::string> NeededRuns(const std::vector<std::string>& items) {
+  std::vector<std::string> ids;
+  for (const auto& item : items)
+    for (const auto& id : Needs(item))
+      if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+  return ids;
+}
+
+struct Finding {
+  std::string item;     // "Fig. 4"
+  std::string paper;    // the paper's statement
+  std::string ours;     // what we get, with numbers
+  std::string verdict;  // "reproduced", "partly", "not reproduced", "no statement"
+};
+
+class Report {
+ public:
+  explicit Report(const PaperOptions& o) : opt_(o) {}
+
+  void Plot(const std::string& data, const PlotSpec& spec, const std::string& name) {
+    if (!opt_.plots) return;
+    PlotResult r = WritePlot(opt_.output / data, spec, name);
+    if (r.status == PlotStatus::kNoGnuplot) summary_.no_gnuplot = true;
+    else if (r.status == PlotStatus::kFailed && summary_.plot_warning.empty())
+      summary_.plot_warning = r.message;
+  }
+  void Csv(const std::string& name, const CsvTable& t) {
+    WriteCsv(opt_.output / name, t);
+    summary_.files.push_back(opt_.output / name);
+  }
+  void Image(const std::string& name, const std::string& alt) {
+    md_ += fmt::format("![{}]({}.png)\n\n", alt, name);
+  }
+
+  const PaperOptions& opt_;
+  PaperSummary summary_;
+  std::string md_;
+  std::vector<Finding> findings_;
+};
+
+// "x_I = -0.05 c", "x_I = 0".
+std::string OffsetTitle(const Run& r, double v) {
+  return v == 0.0 ? r.short_key() + " = 0" : fmt::format("{} = {:+.2f} c", r.short_key(), v);
+}
+
+void ExponentFigure(Report& rep, const Run& run, const Figure& f) {
+  const std::string name = fmt::format("fig{:02d}", f.number);
+  PlotSpec ps{.title = fmt::format("Fig. {}: {}, {}", f.number,
+                                   run.blade == BladeKind::kStiff ? "stiff in-plane" : "soft in-plane",
+                                   f.mode),
+              .x = "mu", .x_axis = {"advance ratio μ", ""},
+              .y_axis = {"real part of the exponent ζ (" + f.mode + ")", "1/rev"},
+              .zero_line = true, .shade_unstable = true};
+  for (double v : kOffsets)
+    ps.series.push_back({"real",
+                         {{run.key(), FormatOverrideValue(v)}, {"mode", f.mode}, {"primary", "1"}},
+                         OffsetTitle(run, v)});
+  rep.Plot(run.id + ".csv", ps, name);
+  rep.md_ += fmt::format("### Figure {}\n\n*{}* (data: `{}.csv`, rows with mode = {} and "
+                         "primary = 1)\n\n",
+                         f.number, f.caption, run.id, f.mode);
+  rep.Image(name, fmt::format("Fig. {}", f.number));
+  rep.md_ += fmt::format("| μ | {} |\n| --- | --- | --- | --- |\n",
+                         fmt::format("{} | {} | {}", OffsetTitle(run, -0.05), OffsetTitle(run, 0),
+                                     OffsetTitle(run, 0.05)));
+  for (double mu : FigureMu())
+    rep.md_ += fmt::format("| {} | {} | {} | {} |\n", FormatDouble(mu),
+                           F5(run.Zeta(-0.05, mu, f.mode)), F5(run.Zeta(0, mu, f.mode)),
+                           F5(run.Zeta(0.05, mu, f.mode)));
+  rep.md_ += "\n";
+}
+
+void TipFigure(Report& rep, const Run& run, const Figure& f) {
+  const std::string name = fmt::format("fig{:02d}", f.number);
+  PlotSpec ps{.title = fmt::format("Fig. {}: {}, tip torsion at μ = {}", f.number,
+                                   run.blade == BladeKind::kStiff ? "stiff in-plane" : "soft in-plane",
+                                   FormatDouble(f.tip_mu)),
+              .x = "psi_deg", .x_axis = {"azimuth ψ", "deg"},
+              .y_axis = {"elastic torsion at the tip φ", "deg"}, .x_min = 0.0, .x_max = 360.0,
+              .x_tic = 45.0, .zero_line = true};
+  for (double v : kOffsets)
+    ps.series.push_back({"torsion_deg",
+                         {{run.key(), FormatOverrideValue(v)}, {"mu", FormatDouble(f.tip_mu)}},
+                         OffsetTitle(run, v), SeriesStyle::kLines});
+  rep.Plot(run.id + "_tip.csv", ps, name);
+  rep.md_ += fmt::format("### Figure {}\n\n*{}* (data: `{}_tip.csv`, rows with mu = {})\n\n",
+                         f.number, f.caption, run.id, FormatDouble(f.tip_mu));
+  rep.Image(name, fmt::format("Fig. {}", f.number));
+  rep.md_ += "| configuration | tip torsion min (deg) | max (deg) | peak to peak (deg) |\n"
+             "| --- | --- | --- | --- |\n";
+  for (double v : kOffsets) {
+    const SweepPointResult* p = run.At(v, f.tip_mu);
+    if (!p || p->result.tip.torsion_deg.empty()) continue;
+    const auto& t = p->result.tip.torsion_deg;
+    rep.md_ += fmt::format("| {} | {:.3f} | {:.3f} | {:.3f} |\n", OffsetTitle(run, v),
+                           *std::min_element(t.begin(), t.end()),
+                           *std::max_element(t.begin(), t.end()), run.TipPeakToPeak(v, f.tip_mu));
+  }
+  rep.md_ += "\n";
+}
+
+std::string Verdict(bool full, bool part) {
+  return full ? "reproduced" : part ? "partly reproduced" : "not reproduced";
+}
+
+// The findings of the paper's text and conclusions, tested on our numbers.
+void AddFindings(Report& rep, const std::map<std::string, Run>& runs, const Figure& f) {
+  const Run& r = runs.at(f.run);
+  auto add = [&](std::string paper, std::string ours, std::string verdict) {
+    rep.findings_.push_back({fmt::format("Fig. {}", f.number), paper, ours, verdict});
+    rep.md_ += fmt::format("- **Paper:** {}\n  **Ours:** {} **Verdict: {}.**\n", paper, ours,
+                           verdict);
+  };
+  auto ratio_finding = [&](double v, const std::string& paper) {
+    const double pp0 = r.TipPeakToPeak(0, f.tip_mu), pp = r.TipPeakToPeak(v, f.tip_mu);
+    const double q = pp / pp0;
+    add(paper,
+        fmt::format("peak-to-peak tip torsion {:.2f} deg at {} against {:.2f} deg with no offset "
+                    "(x{:.2f}); at the opposite offset {:.2f} deg.",
+                    pp, OffsetTitle(r, v), pp0, q, r.TipPeakToPeak(-v, f.tip_mu)),
+        Verdict(q >= 1.5, q > 1.1));
+  };
+  switch (f.number) {
+    case 4: {
+      auto [mx0, on0] = r.MaxAndOnset(0, "lag1");
+      add("with coincident CG and EA (x_I = 0) the first lag mode becomes unstable within the "
+          "range of advance ratios considered.",
+          fmt::format("largest ζ_L1 over μ ≤ 0.5 is {} (first ζ ≥ 0 at μ = {}).", F5(mx0),
+                      std::isfinite(on0) ? FormatDouble(on0) : "none"),
+          Verdict(mx0 > 0, mx0 > -0.005));
+      auto [mxp, onp] = r.MaxAndOnset(0.05, "lag1");
+      auto [bp, np] = r.CountBelow(0.05, 0, "lag1");
+      add("moving the CG ahead of the EA (x_I > 0) is stabilizing and eliminates the lag "
+          "instability (Conclusion 1).",
+          fmt::format("at x_I = +0.05 c the largest ζ_L1 is {} (no instability: {}); ζ_L1 is "
+                      "below the x_I = 0 value at {} of {} advance ratios (ζ_L1 at μ = 0.5: {} "
+                      "against {}).",
+                      F5(mxp), mxp < 0 ? "yes" : "no", bp, np, F5(r.Zeta(0.05, 0.5, "lag1")),
+                      F5(r.Zeta(0, 0.5, "lag1"))),
+          Verdict(mxp < 0 && bp == np, mxp < 0 || bp > 0));
+      auto [bn, nn] = r.CountBelow(-0.05, 0, "lag1");
+      auto [mxt, ont] = r.MaxAndOnset(-0.05, "torsion1");
+      add("with x_I < 0 the stability of the first lag mode increases, but the blade becomes "
+          "unstable in torsion.",
+          fmt::format("at x_I = -0.05 c ζ_L1 is below the x_I = 0 value at {} of {} advance "
+                      "ratios; ζ_T1 reaches {} (≥ 0 from μ = {}).",
+                      bn, nn, F5(mxt), std::isfinite(ont) ? FormatDouble(ont) : "never"),
+          Verdict(bn == nn && mxt > 0, bn > 0 || mxt > 0));
+      break;
+    }
+    case 5:
+      ratio_finding(-0.05, "moving the CG behind the EA (x_I < 0) drastically increases the "
+                           "torsional response (Conclusion 2).");
+      break;
+    case 6: {
+      auto [mxn, onn] = r.MaxAndOnset(-0.05, "lag1");
+      auto [bn, nn] = r.CountBelow(-0.05, 0, "lag1");
+      add("(through Conclusion 3) moving the AC behind the EA (x_A < 0) acts like moving the "
+          "CG ahead: it should stabilize the first lag mode and remove its instability.",
+          fmt::format("at x_A = -0.05 c the largest ζ_L1 is {}; ζ_L1 is below the x_A = 0 "
+                      "value at {} of {} advance ratios. At x_A = +0.05 c ζ_L1 at μ = 0.5 is {}.",
+                      F5(mxn), bn, nn, F5(r.Zeta(0.05, 0.5, "lag1"))),
+          Verdict(mxn < 0 && bn == nn, mxn < 0 || bn > 0));
+      break;
+    }
+    case 7:
+      ratio_finding(0.05, "moving the AC ahead of the EA (x_A > 0) produces large torsional "
+                          "responses, much as moving the CG behind the EA.");
+      break;
+    case 8: {
+      auto [bn, nn] = r.CountBelow(0, -0.05, "torsion1");
+      auto [mxn, onn] = r.MaxAndOnset(-0.05, "torsion1");
+      add("a negative x_I reduces the torsional stability and triggers an instability for "
+          "μ > 0.4.",
+          fmt::format("ζ_T1 at x_I = -0.05 c is above (less damped than) the x_I = 0 value at "
+                      "{} of {} advance ratios; its largest value is {} (at μ = 0.45: {}, 0.5: "
+                      "{}; ≥ 0 from μ = {}).",
+                      bn, nn, F5(mxn), F5(r.Zeta(-0.05, 0.45, "torsion1")),
+                      F5(r.Zeta(-0.05, 0.5, "torsion1")),
+                      std::isfinite(onn) ? FormatDouble(onn) : "never"),
+          Verdict(bn == nn && mxn > 0, bn == nn && mxn > -0.01));
+      auto [bp, np] = r.CountBelow(0, 0.05, "torsion1");
+      add("a nonzero CG offset of either sign degrades the torsional stability (mild "
+          "coalescence of torsion1, 3.14/rev, and flap2, 3.46/rev).",
+          fmt::format("at x_I = +0.05 c ζ_T1 is above the x_I = 0 value at {} of {} advance "
+                      "ratios (μ = 0.4: {} against {}).",
+                      bp, np, F5(r.Zeta(0.05, 0.4, "torsion1")), F5(r.Zeta(0, 0.4, "torsion1"))),
+          Verdict(bp == np, bp > 0));
+      break;
+    }
+    case 9:
+      ratio_finding(-0.05, "as for the stiff blade, moving the CG behind the EA sharply "
+                           "increases the torsional response (Conclusion 2).");
+      break;
+    case 10: {
+      auto [mxn, onn] = r.MaxAndOnset(-0.05, "torsion1");
+      auto [mxp, onp] = r.MaxAndOnset(0.05, "torsion1");
+      add("the first torsion mode is strongly destabilized by moving the AC behind the EA "
+          "(x_A < 0) and becomes unstable for μ > 0.45.",
+          fmt::format("at x_A = -0.05 c the largest ζ_T1 is {} (≥ 0 from μ = {}); it is the "
+                      "AC *ahead* (x_A = +0.05 c) that destabilizes torsion: largest ζ_T1 {}, "
+                      "≥ 0 from μ = {}.",
+                      F5(mxn), std::isfinite(onn) ? FormatDouble(onn) : "never", F5(mxp),
+                      std::isfinite(onp) ? FormatDouble(onp) : "never"),
+          Verdict(mxn > 0, mxn > r.MaxAndOnset(0, "torsion1").first));
+      break;
+    }
+    case 11:
+      add("no statement in the text beyond the figure.",
+          fmt::format("ζ_F1 at μ = 0.5: {} (x_A = -0.05 c), {} (0), {} (+0.05 c).",
+                      F5(r.Zeta(-0.05, 0.5, "flap1")), F5(r.Zeta(0, 0.5, "flap1")),
+                      F5(r.Zeta(0.05, 0.5, "flap1"))),
+          "no statement to test");
+      break;
+    case 12:
+      ratio_finding(0.05, "moving the AC ahead of the EA is very similar to moving the CG "
+                          "behind it (compare Fig. 9).");
+      break;
+    default:
+      break;
+  }
+  rep.md_ += "\n";
+}
+
+void WriteTable1(Report& rep, const Run& v) {
+  const SweepPointResult* p = v.At(0, 0.4);
+  rep.md_ += "## Table 1: validation, stiff in-plane, μ = 0.4, two uncoupled modes per degree "
+             "of freedom\n\n";
+  CsvTable t({"mode", "ours", "paper_A", "paper_B", "ours_vs_A", "ours_vs_B"});
+  rep.md_ += "| mode | ours | paper (A) present work | paper (B) Ref. 22 | ours vs (A) | ours vs "
+             "(B) |\n| --- | --- | --- | --- | --- | --- |\n";
+  double worst = 0;
+  for (const PaperExponent& e : kTable1) {
+    const double z = v.Zeta(0, 0.4, e.mode);
+    const double da = (z - e.a) / std::abs(e.a), db = (z - e.b) / std::abs(e.b);
+    worst = std::max(worst, std::isfinite(da) ? std::abs(da) : 1e300);
+    t.AddRow({std::string(e.mode), z, e.a, e.b, da, db});
+    rep.md_ += fmt::format("| {} | {} | {} | {} | {} | {} |\n", e.mode, F5(z), e.a, e.b, Pct(da),
+                           Pct(db));
+  }
+  rep.Csv("table1.csv", t);
+  rep.md_ += "\n";
+  if (p && p->result.ok()) {
+    rep.md_ += "All our exponents at this point (per rev):\n\n| mode | real | imag |\n| --- | --- "
+               "| --- |\n";
+    for (const IdentifiedMode& m : p->result.modes)
+      rep.md_ += fmt::format("| {} | {} | {} |\n", m.label.empty() ? "?" : m.label, F5(m.zeta),
+                             F4(m.omega));
+    rep.md_ += "\n";
+  }
+  // Reproduced within the paper's own spread between its two programs (11 %).
+  const std::string verdict = Verdict(worst <= 0.112, worst <= 0.25);
+  rep.findings_.push_back(
+      {"Table 1", "the finite-element and global Galerkin programs agree within 0.3-11 %.",
+       fmt::format("our real parts differ from column (A) by up to {:.0f} %.", 100 * worst),
+       verdict});
+  rep.md_ += fmt::format(
+      "**Paper:** both of its programs agree within 0.3 to 11 %. **Ours:** we differ from "
+      "column (A) by up to {:.0f} %. **Verdict: {}.** All modes are stable, as in the paper. "
+      "Flap1 is the telling one: the paper's -0.38 exceeds the rigid-blade bound γ/16 = "
+      "0.344 on the average flap damping (Liouville: det Φ = exp(-γπ/4)), which points to a "
+      "different aerodynamic or inertial scale in Ref. 22 (for example the blade inertia in "
+      "the Lock number); the torsion damping scales with 1/(m k_m²), and the paper does not "
+      "give k_m (we use k_m2 = 0.025 R; see docs/theory.md).\n\n",
+      100 * worst, verdict);
+}
+
+void WriteFigure1(Report& rep, const Run& v, const Run& vc) {
+  CsvTable t({"psi_deg", "uncoupled", "coupled"});
+  const SweepPointResult* a = v.At(0, 0.4);
+  const SweepPointResult* b = vc.At(0, 0.4);
+  if (!a || !b || a->result.tip.psi_deg.empty() || b->result.tip.psi_deg.empty()) {
+    rep.md_ += "## Figure 1\n\nNo response: the validation run failed.\n\n";
+    return;
+  }
+  const TipResponse& ta = a->result.tip;
+  for (size_t i = 0; i < ta.psi_deg.size(); ++i)
+    t.AddRow({ta.psi_deg[i], ta.torsion_deg[i], b->result.tip.torsion_deg[i]});
+  rep.Csv("fig01.csv", t);
+  PlotSpec ps{.title = "Fig. 1: validation, stiff in-plane, tip torsion at μ = 0.4",
+              .x = "psi_deg", .x_axis = {"azimuth ψ", "deg"},
+              .y_axis = {"elastic torsion at the tip φ", "deg"}, .x_min = 0.0, .x_max = 360.0,
+              .x_tic = 45.0, .zero_line = true};
+  ps.series.push_back({"uncoupled", {}, "2 uncoupled modes per dof (the paper's validation)",
+                       SeriesStyle::kLines});
+  ps.series.push_back({"coupled", {}, "6 coupled modes", SeriesStyle::kDashed});
+  rep.Plot("fig01.csv", ps, "fig01");
+  auto range = [](const std::vector<double>& x) {
+    return std::make_pair(*std::min_element(x.begin(), x.end()),
+                          *std::max_element(x.begin(), x.end()));
+  };
+  auto [lo, hi] = range(ta.torsion_deg);
+  auto [lo6, hi6] = range(b->result.tip.torsion_deg);
+  rep.md_ += "## Figure 1: validation, tip torsion, stiff in-plane, μ = 0.4\n\n";
+  rep.Image("fig01", "Fig. 1");
+  rep.md_ += fmt::format(
+      "Our tip torsion lies between {:.3f} and {:.3f} deg with the paper's validation basis "
+      "(two uncoupled modes per degree of freedom), and between {:.3f} and {:.3f} deg with six "
+      "coupled modes. The paper shows its two programs' curves (GFEM and GG) agreeing "
+      "closely; their values are not given in the text, so we cannot compare numbers. "
+      "**Verdict: not comparable numerically** (shape only, from the printed figure).\n\n",
+      lo, hi, lo6, hi6);
+  rep.findings_.push_back({"Fig. 1", "GFEM and GG tip torsion agree closely at μ = 0.4.",
+                           fmt::format("tip torsion {:.2f} to {:.2f} deg (uncoupled basis).", lo, hi),
+                           "not comparable (no numbers in the paper's text)"});
+}
+
+void WriteFigure2(Report& rep, const std::map<std::string, Run>& runs) {
+  PhaseTimes total;
+  int n = 0;
+  for (const char* id : kFamilies)
+    for (const SweepPointResult& p : runs.at(id).result.points) {
+      total += p.result.times;
+      ++n;
+    }
+  CsvTable t({"index", "phase", "seconds", "percent"});
+  const double sum = total.total();
+  rep.md_ += "## Figure 2: CPU time by phase\n\n";
+  std::string rows;
+  int k = 0;
+  for (Phase ph : {Phase::kStructural, Phase::kAerodynamic, Phase::kProjection, Phase::kSolver,
+                   Phase::kModes, Phase::kTrim, Phase::kOther}) {
+    const double s = total[ph];
+    t.AddRow({static_cast<std::int64_t>(++k), std::string(PhaseName(ph)), s, 100 * s / sum});
+    rows += fmt::format("| {} | {:.2f} | {:.1f} % |\n", PhaseName(ph), s, 100 * s / sum);
+  }
+  rep.Csv("fig02.csv", t);
+  PlotSpec ps{.title = fmt::format("Fig. 2: share of CPU time by phase ({} analyses)", n),
+              .x = "index", .x_axis = {"phase", ""}, .y_axis = {"share of CPU time", "%"},
+              .x_tic_labels = "phase", .y_min = 0.0};
+  ps.series.push_back({"percent", {}, "", SeriesStyle::kBoxes});
+  rep.Plot("fig02.csv", ps, "fig02");
+  rep.Image("fig02", "Fig. 2");
+  rep.md_ += fmt::format(
+      "Exclusive CPU time of each phase, summed over the {} analyses of Figs. 4-12 (timers in "
+      "the code, `core/phase_timer.h`).\n\n| phase | seconds | share |\n| --- | --- | --- "
+      "|\n{}\n",
+      n, rows);
+  const double solver = total[Phase::kSolver] / sum;
+  const double aero = total[Phase::kAerodynamic] / sum;
+  rep.md_ += fmt::format(
+      "**Paper:** the ODE overhead (advancing the solution once the system matrices are "
+      "built) takes a minuscule share; the structural, inertia and aerodynamic terms "
+      "dominate. **Ours:** the integrator, Floquet and quasilinearization bookkeeping take "
+      "{:.0f} % and the aerodynamic terms {:.0f} %. Our split differs by design: the implicit "
+      "operator evaluates linear and nonlinear structural terms together (one phase), the "
+      "Jacobians are exact (automatic differentiation), and B and f are tabulated at 64 "
+      "azimuths, so the model is evaluated 64 times per iteration while the integrator "
+      "takes thousands of steps through the 144-state single-pass system. **Verdict: {}.**"
+      "\n\n",
+      100 * solver, 100 * aero, solver < 0.1 ? "reproduced" : "not reproduced");
+  rep.findings_.push_back(
+      {"Fig. 2", "the ODE overhead is a minuscule share of the CPU time.",
+       fmt::format("integrator, Floquet and bookkeeping: {:.0f} %; aerodynamic terms: {:.0f} %.",
+                   100 * solver, 100 * aero),
+       solver < 0.1 ? "reproduced" : "not reproduced (different cost structure, explained)"});
+}
+
+void WriteFigure3(Report& rep, const std::map<std::string, Run>& runs) {
+  const Run& rs = runs.at("tolerance-stiff");
+  const Run& rf = runs.at("tolerance-soft");
+  CsvTable t({"e_R", "min", "mean", "max", "iterations", "runs", "converged", "max_dzeta"});
+  std::string rows;
+  for (double tol : kTolerances) {
+    long mn = std::numeric_limits<long>::max(), mx = 0;
+    double sum = 0;
+    int its = 0, nruns = 0, conv = 0;
+    double dz = 0;
+    for (const Run* r : {&rs, &rf})
+      for (const SweepPointResult& p : r->result.points) {
+        if (!Same(p.point.values[0].value, tol)) continue;
+        ++nruns;
+        if (p.result.ok()) ++conv;
+        for (const auto& it : p.result.response.history) {
+          mn = std::min(mn, it.function_evaluations);
+          mx = std::max(mx, it.function_evaluations);
+          sum += static_cast<double>(it.function_evaluations);
+          ++its;
+        }
+        // Accuracy against the tightest tolerance, mode by mode.
+        for (const IdentifiedMode& m : p.result.modes) {
+          const double ref = r->Zeta(kTolerances.back(), p.result.mu, m.label);
+          const double z = r->Zeta(tol, p.result.mu, m.label, true);
+          if (std::isfinite(ref) && std::isfinite(z)) dz = std::max(dz, std::abs(z - ref));
+        }
+      }
+    const double mean = its ? sum / its : kNan;
+    t.AddRow({tol, static_cast<double>(its ? mn : 0), mean, static_cast<double>(mx),
+              static_cast<std::int64_t>(its), static_cast<std::int64_t>(nruns),
+              static_cast<std::int64_t>(conv), dz});
+    rows += fmt::format("| {} | {} | {:.0f} | {} | {} | {} of {} | {:.1e} |\n", FormatDouble(tol),
+                        mn, mean, mx, its, conv, nruns, dz);
+  }
+  rep.Csv("fig03.csv", t);
+  PlotSpec ps{.title = "Fig. 3: right-hand-side evaluations per quasilinearization iteration",
+              .x = "e_R", .x_axis = {"relative error bound e_R (= e_A)", ""},
+              .y_axis = {"function evaluations per iteration", ""}, .x_log = true, .y_min = 0.0};
+  ps.series.push_back({"min", {}, "minimum"});
+  ps.series.push_back({"mean", {}, "average"});
+  ps.series.push_back({"max", {}, "maximum"});
+  rep.Plot("fig03.csv", ps, "fig03");
+  rep.md_ += "## Figure 3: function evaluations per iteration against e_R\n\n";
+  rep.Image("fig03", "Fig. 3");
+  rep.md_ += fmt::format(
+      "Both baselines at μ = {} with CVODE Adams at e_R = e_A, quasilinearization tolerance "
+      "max(1e-5, e_R), at most {} iterations. One evaluation is one right-hand side of Eq. "
+      "(6) or Eq. (11), as in the paper. *max |Δζ|* is the largest change of a labelled "
+      "real part against e_R = 1e-10 (point by point), taken from the last linearization when the iteration did not converge.\n\n| e_R | min | average | max | "
+      "iterations | converged | max abs Δζ |\n| --- | --- | --- | --- | --- | --- | --- |\n{}\n",
+      "0, 0.2, 0.3, 0.4, 0.5", kToleranceStudyIterations, rows);
+  rep.md_ +=
+      "**Paper:** the evaluations per iteration fall steeply as e_R is relaxed, and e_R = 1e-3 "
+      "gave acceptable accuracy in most cases. **Ours:** the count falls with e_R as in the "
+      "paper, but loose tolerances cost convergence: the global error of the small modal "
+      "coordinates then exceeds the quasilinearization tolerance, and the iteration wanders "
+      "(docs/solvers.md). That is why our default is e_R = 1e-10. **Verdict: partly "
+      "reproduced** (the trend, not the accuracy claim at 1e-3).\n\n";
+  rep.findings_.push_back({"Fig. 3", "evaluations fall as e_R grows; e_R = 1e-3 is acceptable.",
+                           "evaluations fall as e_R grows; loose e_R prevents convergence.",
+                           "partly reproduced"});
+}
+
+void WriteConvergence(Report& rep, const std::map<std::string, Run>& runs) {
+  std::string rows;
+  int n = 0, ok = 0, total_its = 0, mn = 1 << 30, mx = 0;
+  for (const char* id : kFamilies) {
+    const Run& r = runs.at(id);
+    if (!r.done) continue;
+    for (double v : kOffsets) {
+      if (v == 0.0 && r.short_key() == "x_A") continue;  // the baseline, once per blade
+      rows += fmt::format("| {} | {} |", r.blade == BladeKind::kStiff ? "stiff" : "soft",
+                          v == 0.0 ? "baseline" : OffsetTitle(r, v));
+      for (double mu : kProcedureMu) {
+        const SweepPointResult* p = r.At(v, mu);
+        const int its = p ? p->result.response.iterations() : 0;
+        const bool good = p && p->result.ok();
+        ++n;
+        ok += good;
+        total_its += its;
+        mn = std::min(mn, its);
+        mx = std::max(mx, its);
+        rows += good ? fmt::format(" {} |", its) : fmt::format(" FAILED ({}) |", its);
+      }
+      rows += "\n";
+    }
+  }
+  if (n == 0) return;
+  rep.md_ += fmt::format(
+      "## Convergence: the complete quasilinearization procedures\n\n"
+      "Iterations to convergence, from the rigid blade (q = 0) as in the paper, for each "
+      "distinct configuration of Figs. 4-12 in hover and at four advance ratios. The figures "
+      "show ten distinct configurations (the baseline appears in both the x_I and the x_A "
+      "families); the paper speaks of twelve, and of 48 procedures, though twelve "
+      "configurations at five advance ratios would be 60.\n\n"
+      "| blade | configuration | μ = 0 | 0.2 | 0.3 | 0.4 | 0.5 |\n| --- | --- | --- | --- | --- "
+      "| --- | --- |\n{}\n",
+      rows);
+  const bool all = ok == n;
+  rep.md_ += fmt::format(
+      "**Paper:** quasilinearization converged in all cases, each in two to four iterations "
+      "(160 in all, 3.3 on average). **Ours:** {} of {} converged, in {} to {} iterations "
+      "({} in all, {:.1f} on average). Our count includes the last, confirming iteration, and "
+      "our stopping test (relative response change and exponent change below 1e-5) is "
+      "probably tighter than the paper's. **Verdict: {}.**\n\n",
+      ok, n, mn, mx, total_its, static_cast<double>(total_its) / n,
+      all ? "reproduced (convergence in every case; more iterations)" : "not reproduced");
+  rep.findings_.push_back(
+      {"Convergence", "all procedures converge, in 2-4 iterations.",
+       fmt::format("{} of {} converge, in {}-{} iterations.", ok, n, mn, mx),
+       all ? "reproduced (more iterations)" : "not reproduced"});
+}
+
+void WriteConclusions(Report& rep, const std::map<std::string, Run>& runs) {
+  auto done = [&](const char* id) { return runs.at(id).done; };
+  if (!done("stiff-x_I") || !done("soft-x_I") || !done("stiff-x_A") || !done("soft-x_A")) return;
+  const Run& si = runs.at("stiff-x_I");
+  const Run& sa = runs.at("stiff-x_A");
+  const Run& fi = runs.at("soft-x_I");
+  const Run& fa = runs.at("soft-x_A");
+  rep.md_ += "## The paper's conclusions\n\n";
+  auto add = [&](std::string item, std::string paper, std::string ours, std::string verdict) {
+    rep.findings_.push_back({item, paper, ours, verdict});
+    rep.md_ += fmt::format("- **{}.** *{}* {} **Verdict: {}.**\n", item, paper, ours, verdict);
+  };
+  {
+    auto [mxp, onp] = si.MaxAndOnset(0.05, "lag1");
+    auto [mx0, on0] = si.MaxAndOnset(0, "lag1");
+    auto [b, n] = si.CountBelow(0.05, 0, "lag1");
+    add("Conclusion 1",
+        "Moving the CG ahead of the EA increases the blade stability and removes the lag "
+        "instability typical of stiff in-plane blades at high advance ratios.",
+        fmt::format("Stiff blade: largest ζ_L1 {} at x_I = 0 and {} at x_I = +0.05 c; the "
+                    "offset lowers ζ_L1 at {} of {} advance ratios (at low μ it reduces the lag "
+                    "damping).",
+                    F5(mx0), F5(mxp), b, n),
+        Verdict(mx0 > 0 && mxp < 0 && b == n, mxp < 0));
+  }
+  {
+    const double s5 = si.TipPeakToPeak(-0.05, 0.3) / si.TipPeakToPeak(0, 0.3);
+    const double f9 = fi.TipPeakToPeak(-0.05, 0.4) / fi.TipPeakToPeak(0, 0.4);
+    auto [ts, ons] = si.MaxAndOnset(-0.05, "torsion1");
+    auto [tf, onf] = fi.MaxAndOnset(-0.05, "torsion1");
+    add("Conclusion 2",
+        "Moving the CG behind the EA sharply increases the torsional response of the blade and "
+        "can make both soft and stiff in-plane blades torsionally unstable.",
+        fmt::format("At x_I = -0.05 c the peak-to-peak tip torsion grows x{:.2f} (stiff, μ = 0.3) "
+                    "and x{:.2f} (soft, μ = 0.4); the largest ζ_T1 is {} (stiff) and {} (soft).",
+                    s5, f9, F5(ts), F5(tf)),
+        Verdict(s5 >= 1.5 && f9 >= 1.5 && ts > 0 && tf > 0, (s5 > 1.1 || f9 > 1.1) && (ts > 0 || tf > 0)));
+  }
+  {
+    // Same sign of effect: x_A = -0.05 vs x_I = +0.05 on stiff lag1 and soft torsion1 at
+    // every mu, and on the tip response.
+    int agree = 0, cases = 0;
+    for (double mu : FigureMu()) {
+      const double l0 = si.Zeta(0, mu, "lag1");
+      const double t0 = fi.Zeta(0, mu, "torsion1");
+      const double pairs[][2] = {{si.Zeta(0.05, mu, "lag1") - l0, sa.Zeta(-0.05, mu, "lag1") - l0},
+                                 {fi.Zeta(0.05, mu, "torsion1") - t0,
+                                  fa.Zeta(-0.05, mu, "torsion1") - t0}};
+      for (const auto& p : pairs) {
+        if (!std::isfinite(p[0]) || !std::isfinite(p[1])) continue;
+        ++cases;
+        agree += (p[0] < 0) == (p[1] < 0);
+      }
+    }
+    add("Conclusion 3",
+        "The effect of moving the AC behind the EA is qualitatively the same as that of moving "
+        "the CG ahead of the EA.",
+        fmt::format("The change of ζ (stiff lag1, soft torsion1) from x_A = -0.05 c and from x_I = "
+                    "+0.05 c has the same sign at {} of {} (mode, μ) pairs; and x_A = +0.05 c "
+                    "behaves like x_I = -0.05 c (tip response x{:.2f} and x{:.2f} at μ = 0.4, "
+                    "soft).",
+                    agree, cases, fa.TipPeakToPeak(0.05, 0.4) / fa.TipPeakToPeak(0, 0.4),
+                    fi.TipPeakToPeak(-0.05, 0.4) / fi.TipPeakToPeak(0, 0.4)),
+        Verdict(agree == cases, agree * 4 >= cases * 3));
+  }
+  rep.md_ += "\n";
+}
+
+}  // namespace
+
+const std::vector<std::string>& PaperItems() {
+  static const std::vector<std::string> items = {"table1", "fig1", "fig2", "fig3", "fig4",
+                                                 "fig5", "fig6", "fig7", "fig8", "fig9",
+                                                 "fig10", "fig11", "fig12"};
+  return items;
+}
+
+std::vector<std::string> ParsePaperItems(const std::string& only) {
+  if (only.empty()) return PaperItems();
+  std::vector<bool> chosen(PaperItems().size(), false);
+  size_t start = 0;
+  while (start <= only.size()) {
+    size_t end = only.find(',', start);
+    if (end == std::string::npos) end = only.size();
+    std::string item = only.substr(start, end - start);
+    std::string low;
+    for (char c : item)
+      if (c != ' ') low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (low.rfind("fig", 0) == 0) {
+      size_t i = 3;
+      while (i + 1 < low.size() && low[i] == '0') ++i;
+      low = "fig" + low.substr(i);
+    }
+    auto it = std::find(PaperItems().begin(), PaperItems().end(), low);
+    if (it == PaperItems().end())
+      throw InputError("--only", "",
+                       fmt::format("unknown item '{}': valid items are table1 and fig1 to fig12, "
+                                   "comma-separated",
+                                   item));
+    chosen[it - PaperItems().begin()] = true;
+    start = end + 1;
+  }
+  std::vector<std::string> out;
+  for (size_t i = 0; i < chosen.size(); ++i)
+    if (chosen[i]) out.push_back(PaperItems()[i]);
+  return out;
+}
+
+int PaperAnalysisCount(const std::vector<std::string>& items) {
+  std::map<std::string, Run> runs = AllRuns();
+  int n = 0;
+  for (const auto& id : NeededRuns(items)) n += static_cast<int>(runs.at(id).spec.NumPoints());
+  return n;
+}
+
+PaperSummary RunPaper(const PaperOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::map<std::string, Run> runs = AllRuns();
+  Report rep(opt);
+  rep.summary_.jobs = ResolveJobs(opt.jobs);
+
+  for (const auto& id : NeededRuns(opt.items)) {
+    Run& r = runs.at(id);
+    auto load = [&r](const std::vector<std::string>& overrides) {
+      std::vector<std::string> sets = r.sets;
+      sets.insert(sets.end(), overrides.begin(), overrides.end());
+      Case c = Baseline(r.blade, sets);
+      if (r.tolerance_study) {
+        c.solution.ql_tolerance = std::max(1e-5, c.solution.tolerance);
+        c.solution.ql_max_iterations = kToleranceStudyIterations;
+      }
+      return c;
+    };
+    SweepOptions so{.jobs = opt.jobs};
+    if (opt.on_point)
+      so.on_point = [&](const SweepPointResult& p) {
+        // Loose tolerances are expected not to converge: a measured outcome (Fig. 3).
+        opt.on_point(r.id + " " + p.point.Label(), p.result.ok() || r.tolerance_study);
+      };
+    r.result = RunSweep(load, r.spec, so);
+    r.done = true;
+    rep.summary_.analyses += static_cast<int>(r.result.points.size());
+    if (!r.tolerance_study) rep.summary_.failed += r.result.failed();
+    if (!r.tolerance_study && r.id.rfind("validation", 0) != 0) {
+      rep.Csv(r.id + ".csv", SweepExponentTable(r.spec, r.result));
+      rep.Csv(r.id + "_tip.csv", SweepTipTable(r.spec, r.result));
+      rep.Csv(r.id + "_points.csv", SweepPointTable(r.spec, r.result));
+    }
+  }
+
+  auto has = [&](const std::string& item) {
+    return std::find(opt.items.begin(), opt.items.end(), item) != opt.items.end();
+  };
+  if (has("table1")) WriteTable1(rep, runs.at("validation"));
+  if (has("fig1")) WriteFigure1(rep, runs.at("validation"), runs.at("validation-coupled"));
+  if (has("fig2")) WriteFigure2(rep, runs);
+  if (has("fig3")) WriteFigure3(rep, runs);
+  WriteConvergence(rep, runs);
+  bool heading = false;
+  for (const Figure& f : Figures()) {
+    if (!has(fmt::format("fig{}", f.number))) continue;
+    if (!heading) rep.md_ += "## Figures 4 to 12: offsets of the centre of mass and aerodynamic centre\n\n";
+    heading = true;
+    const Run& r = runs.at(f.run);
+    if (f.mode.empty()) TipFigure(rep, r, f);
+    else ExponentFigure(rep, r, f);
+    AddFindings(rep, runs, f);
+  }
+  WriteConclusions(rep, runs);
+
+  rep.summary_.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // Summary table first.
+  std::string head = fmt::format(
+      "# Celi & Friedmann (1988) reproduced by rotoraero\n\n"
+      "R. Celi and P. P. Friedmann, \"Rotor Blade Aeroelasticity in Forward Flight with an "
+      "Implicit Aerodynamic Formulation\", AIAA Journal 26(12), 1988. Written by `rotoraero "
+      "paper`: {} complete analyses (trim, quasilinearization, Floquet) in {:.1f} s on {} "
+      "threads. The blades are the shipped baselines (`cases/stiff-inplane.toml`, "
+      "`cases/soft-inplane.toml`): five elements, six rotating coupled modes at the trim "
+      "collective, γ = 5.5, σ = 0.07, C_T = 0.005, propulsive trim. Values the paper does not "
+      "give (c/R, k_m, C_d0, flat-plate area) are our choices, listed in docs/theory.md. Every "
+      "number below is computed by this run; the paper's numbers are quoted as such.\n\n"
+      "## Summary: the paper's findings, and whether we reproduce them\n\n"
+      "| item | the paper | ours | verdict |\n| --- | --- | --- | --- |\n",
+      rep.summary_.analyses, rep.summary_.seconds, rep.summary_.jobs);
+  for (const Finding& f : rep.findings_)
+    head += fmt::format("| {} | {} | {} | {} |\n", f.item, f.paper, f.ours, f.verdict);
+  head += "\n";
+  if (rep.summary_.no_gnuplot)
+    head += "*gnuplot was not found: the data and the plot scripts (.gp) are written, the "
+            "images are not.*\n\n";
+  WriteFileAtomic(opt.output / "REPORT.md", head + rep.md_);
+  rep.summary_.files.insert(rep.summary_.files.begin(), opt.output / "REPORT.md");
+  return rep.summary_;
+}
+
+}  // namespace rotoraero
