@@ -25,7 +25,7 @@ struct PaperOptions {
   int jobs = 0;                    // threads, 0: all cores
   bool plots = true;
   // Progress: called once per analysis finished (label, ok), from worker threads.
-  std::function<void(const std::string&, bool)> on_point;
+  std::function<void(const std::string&, bool)> on_point = nullptr;
 };
 
 struct PaperSummary {

@@ -29,9 +29,9 @@ struct SweepOptions {
   bool track = true;
   int tip_points = 73;
   // Called once, with the number of points, after every case loaded and before any work.
-  std::function<void(int)> on_start;
+  std::function<void(int)> on_start = nullptr;
   // Called once per point as it finishes, from the worker threads, in any order.
-  std::function<void(const SweepPointResult&)> on_point;
+  std::function<void(const SweepPointResult&)> on_point = nullptr;
 };
 
 struct SweepResult {

@@ -43,7 +43,7 @@ struct SweepOutputOptions {
   bool plots = true;
   // Azimuth plot of the tip torsion at the mu of the sweep nearest this (default: the
   // largest mu).
-  std::optional<double> tip_mu;
+  std::optional<double> tip_mu = std::nullopt;
 };
 
 struct SweepOutput {

@@ -121,3 +121,48 @@ TEST(CliTest, HelpExplainsOptions) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliSweepTest, WritesResultsAndSummary) {
+  const std::string dir = testing::TempDir() + "/cli_sweep";
+  std::system(("rm -rf " + dir).c_str());
+  CliRun r = Rotoraero("sweep " + Case("rigid-flap.toml") +
+                       " --mu 0:0.2:0.1 --vary model.lock_number=5,6 --jobs 2 --no-plots -o " + dir);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("6 points on 2 threads"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("flap1"), std::string::npos);
+  for (const char* f : {"results.csv", "points.csv", "tip_response.csv", "results.json"})
+    EXPECT_TRUE(std::ifstream(dir + "/" + f).good()) << f;
+}
+
+TEST(CliSweepTest, BadSpecificationExitsTwoAndWritesNothing) {
+  const std::string dir = testing::TempDir() + "/cli_sweep_bad";
+  std::system(("rm -rf " + dir).c_str());
+  CliRun r = Rotoraero("sweep " + Case("rigid-flap.toml") + " --mu 0:0.5 -o " + dir, true);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("--mu '0:0.5': expected start:stop:step"), std::string::npos) << r.out;
+  r = Rotoraero("sweep " + Case("rigid-flap.toml") + " --vary model.lock_number=5,-1 -o " + dir,
+                true);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("model.lock_number"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::ifstream(dir + "/results.csv").good());
+}
+
+TEST(CliSweepTest, FailingPointsGiveStatusOne) {
+  const std::string dir = testing::TempDir() + "/cli_sweep_fail";
+  CliRun r = Rotoraero("sweep " + Case("rigid-flap.toml") +
+                           " --mu 0.3 --set trim.max_iterations=1 --no-plots -o " + dir,
+                       true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("FAILED: trim"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::ifstream(dir + "/results.csv").good());
+}
+
+TEST(CliPaperTest, UnknownItemExitsTwo) {
+  CliRun r = Rotoraero("paper --only fig13 -o " + testing::TempDir() + "/cli_paper", true);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("unknown item 'fig13'"), std::string::npos) << r.out;
+}
+
+}  // namespace
