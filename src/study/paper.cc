@@ -553,7 +553,7 @@ void WriteFigure3(Report& rep, const std::map<std::string, Run>& runs) {
   const Run& rs = runs.at("tolerance-stiff");
   const Run& rf = runs.at("tolerance-soft");
   CsvTable t({"e_R", "min", "mean", "max", "iterations", "runs", "converged", "max_dzeta"});
-  std::string rows;
+  std::string rows, loosest;
   for (double tol : kTolerances) {
     long mn = std::numeric_limits<long>::max(), mx = 0;
     double sum = 0;
@@ -583,6 +583,11 @@ void WriteFigure3(Report& rep, const std::map<std::string, Run>& runs) {
               static_cast<std::int64_t>(conv), dz});
     rows += fmt::format("| {} | {} | {:.0f} | {} | {} | {} of {} | {:.1e} |\n", FormatDouble(tol),
                         mn, mean, mx, its, conv, nruns, dz);
+    if (loosest.empty())
+      loosest = fmt::format("at e_R = {} {:.0f} evaluations per iteration against {{}} at 1e-10, "
+                            "{} of {} runs converge, largest change of a real part {:.1e}",
+                            FormatDouble(tol), mean, conv, nruns, dz);
+    if (tol == kTolerances.back()) loosest = fmt::format(fmt::runtime(loosest), fmt::format("{:.0f}", mean));
   }
   rep.Csv("fig03.csv", t);
   PlotSpec ps{.title = "Fig. 3: right-hand-side evaluations per quasilinearization iteration",
@@ -609,7 +614,7 @@ void WriteFigure3(Report& rep, const std::map<std::string, Run>& runs) {
       "(docs/solvers.md). That is why our default is e_R = 1e-10. **Verdict: partly "
       "reproduced** (the trend, not the accuracy claim at 1e-3).\n\n";
   rep.findings_.push_back({"Fig. 3", "evaluations fall as e_R grows; e_R = 1e-3 is acceptable.",
-                           "evaluations fall as e_R grows; loose e_R prevents convergence.",
+                           loosest + ".",
                            "partly reproduced"});
 }
 
@@ -728,7 +733,27 @@ void WriteConclusions(Report& rep, const std::map<std::string, Run>& runs) {
                     fi.TipPeakToPeak(-0.05, 0.4) / fi.TipPeakToPeak(0, 0.4)),
         Verdict(agree == cases, agree * 4 >= cases * 3));
   }
-  rep.md_ += "\n";
+  rep.md_ +=
+      "\n## Where we differ, and what might explain it\n\n"
+      "- **The damping scale (Table 1).** Our real parts differ from the paper's by 24 to 50 "
+      "%. The paper's flap1 damping exceeds what a rigid blade with γ = 5.5 can have on "
+      "average (γ/16), so Ref. 22's aerodynamic or inertial normalization differs from ours "
+      "(docs/theory.md). Torsion damping scales with 1/(m k_m²), and k_m is not given: we "
+      "chose k_m2 = 0.025 R; 0.0177 R brings torsion1 to -0.343 against the paper's -0.394.\n"
+      "- **Fig. 10's sign.** The paper's text says the AC *behind* the EA destabilizes "
+      "torsion; its own Conclusion 3 (AC behind acts like CG ahead, which stabilizes) and its "
+      "Fig. 12 text (AC ahead acts like CG behind, which destabilizes) say the opposite, and so "
+      "does classical pitch-flap flutter theory. We find AC ahead destabilizing, consistent "
+      "with Conclusion 3.\n"
+      "- **Near-neutral modes.** The soft blade's torsion with x_I = -0.05 c and the stiff "
+      "blade's first lag mode with x_I = 0 sit within 0.002 per rev of neutral at high μ: "
+      "whether they cross zero depends on details the paper does not give (k_m, C_d0, the "
+      "flat-plate area and the trim's H-force), so the onset advance ratios are not "
+      "reproducible to better than that.\n"
+      "- **CG ahead at low μ.** With x_I = +0.05 c our lag damping is lower than the "
+      "baseline's below μ ≈ 0.5 and higher only at μ = 0.5; the paper's figure shows (per its "
+      "text) a stabilizing effect; the values are not given in the text.\n"
+      "- **Cost structure (Fig. 2) and loose tolerances (Fig. 3)**: see those sections.\n\n";
 }
 
 }  // namespace
