@@ -1,7 +1,6 @@
 #include "apps/commands.h"
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -18,6 +17,7 @@
 #include "io/analysis_report.h"
 #include "io/modes_report.h"
 #include "io/progress.h"
+#include "io/table_writer.h"
 #include "io/sweep_spec.h"
 #include "solve/analysis.h"
 #include "study/paper.h"
@@ -135,7 +135,7 @@ void RegisterAnalyze(CLI::App& app) {
       std::cout << AnalysisTable(c.name, r);
     if (!out->empty()) {
       WriteAnalysisCsv(*out, r);
-      std::ofstream(*out + "/analysis.json") << j.dump(2) << "\n";
+      WriteJson(std::filesystem::path(*out) / "analysis.json", j);
     }
     if (!r.ok()) {
       std::cerr << "rotoraero: " << r.failure << "\n";
@@ -144,20 +144,22 @@ void RegisterAnalyze(CLI::App& app) {
   });
 }
 
-// Prints what a run wrote, and one warning for plots that could not be drawn.
-void ReportFiles(const SweepOutput& out) {
-  for (const auto& f : out.files) std::cout << "  wrote " << f.string() << "\n";
-  int images = 0;
-  for (const PlotResult& p : out.plots)
-    if (p.status == PlotStatus::kOk) {
-      std::cout << "  wrote " << p.png.string() << " (and .svg, .gp)\n";
-      ++images;
-    }
-  if (out.no_gnuplot)
+// One warning for all the plots of a run that could not be drawn.
+void WarnPlots(bool no_gnuplot, const std::string& warning) {
+  if (no_gnuplot)
     std::cerr << "rotoraero: warning: gnuplot not found: data and plot scripts (.gp) written, "
                  "no images (apt-get install gnuplot-nox)\n";
-  else if (!out.plot_warning.empty())
-    std::cerr << "rotoraero: warning: " << out.plot_warning << "\n";
+  else if (!warning.empty())
+    std::cerr << "rotoraero: warning: " << warning << "\n";
+}
+
+// Prints what a run wrote, and the plot warning.
+void ReportFiles(const SweepOutput& out) {
+  for (const auto& f : out.files) std::cout << "  wrote " << f.string() << "\n";
+  for (const PlotResult& p : out.plots)
+    if (p.status == PlotStatus::kOk)
+      std::cout << "  wrote " << p.png.string() << " (and .svg, .gp)\n";
+  WarnPlots(out.no_gnuplot, out.plot_warning);
 }
 
 struct SweepArgs {
@@ -260,11 +262,7 @@ void RegisterPaper(CLI::App& app) {
     std::cout << fmt::format("Celi & Friedmann (1988): {} analyses on {} threads in {}, {} failed\n",
                              s.analyses, s.jobs, FormatDuration(s.seconds), s.failed);
     std::cout << "  report: " << (std::filesystem::path(*out) / "REPORT.md").string() << "\n";
-    if (s.no_gnuplot)
-      std::cerr << "rotoraero: warning: gnuplot not found: data and plot scripts (.gp) written, "
-                   "no images (apt-get install gnuplot-nox)\n";
-    else if (!s.plot_warning.empty())
-      std::cerr << "rotoraero: warning: " << s.plot_warning << "\n";
+    WarnPlots(s.no_gnuplot, s.plot_warning);
     if (s.failed > 0) g_status = 1;
   });
 }

@@ -2,10 +2,10 @@
 
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
 
 #include "core/constants.h"
 #include "core/error.h"
+#include "io/table_writer.h"
 
 namespace rotoraero {
 
@@ -118,28 +118,14 @@ std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r)
 }
 
 void WriteAnalysisCsv(const std::string& dir, const AnalysisResult& r) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir, "--output", "cannot create the directory: " + ec.message());
-  auto write = [&](const std::string& name, const std::string& text) {
-    std::string path = dir + "/" + name, tmp = dir + "/." + name + ".tmp";
-    {
-      std::ofstream f(tmp);
-      if (!f) throw InputError(path, "--output", "cannot write the file");
-      f << text;
-    }
-    std::filesystem::rename(tmp, path);
-  };
-  std::string tip = "psi_deg,flap,lag,torsion_deg\n";
+  CsvTable tip({"psi_deg", "flap", "lag", "torsion_deg"});
   for (size_t i = 0; i < r.tip.psi_deg.size(); ++i)
-    tip += fmt::format("{},{},{},{}\n", r.tip.psi_deg[i], r.tip.flap[i], r.tip.lag[i],
-                       r.tip.torsion_deg[i]);
-  write("tip_response.csv", tip);
-  std::string ex = "mode,real,imag,participation,ambiguous\n";
+    tip.AddRow({r.tip.psi_deg[i], r.tip.flap[i], r.tip.lag[i], r.tip.torsion_deg[i]});
+  WriteCsv(std::filesystem::path(dir) / "tip_response.csv", tip);
+  CsvTable ex({"mode", "real", "imag", "participation", "ambiguous"});
   for (const auto& m : r.modes)
-    ex += fmt::format("{},{},{},{},{}\n", m.label, m.zeta, m.omega, m.participation,
-                      m.ambiguous ? 1 : 0);
-  write("exponents.csv", ex);
+    ex.AddRow({m.label, m.zeta, m.omega, m.participation, std::int64_t{m.ambiguous ? 1 : 0}});
+  WriteCsv(std::filesystem::path(dir) / "exponents.csv", ex);
 }
 
 }  // namespace rotoraero
