@@ -304,6 +304,8 @@ std::string GnuplotScript(const PlotSpec& spec, const std::string& data_file,
                      kColors[i % kColors.size()], kPointTypes[i % kPointTypes.size()]);
   }
   if (spec.shade_unstable) {
+    s += "# room above y = 0, so the unstable band shows when every value is negative\n";
+    s += "set offsets 0, 0, graph 0.06, 0\n";
     s += fmt::format(
         "set object 1 rectangle from graph 0, first 0 to graph 1, graph 1 behind "
         "fillcolor rgb '{}' fillstyle solid 1.0 noborder  # y > 0\n",

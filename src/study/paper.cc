@@ -474,7 +474,7 @@ void WriteFigure1(Report& rep, const Run& v, const Run& vc) {
               .x = "psi_deg", .x_axis = {"azimuth ψ", "deg"},
               .y_axis = {"elastic torsion at the tip φ", "deg"}, .x_min = 0.0, .x_max = 360.0,
               .x_tic = 45.0, .zero_line = true};
-  ps.series.push_back({"uncoupled", {}, "2 uncoupled modes per dof (the paper's validation)",
+  ps.series.push_back({"uncoupled", {}, "2 uncoupled modes/dof",
                        SeriesStyle::kLines});
   ps.series.push_back({"coupled", {}, "6 coupled modes", SeriesStyle::kDashed});
   rep.Plot("fig01.csv", ps, "fig01");
