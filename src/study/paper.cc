@@ -621,6 +621,9 @@ void WriteFigure3(Report& rep, const std::map<std::string, Run>& runs) {
 void WriteConvergence(Report& rep, const std::map<std::string, Run>& runs) {
   std::string rows;
   int n = 0, ok = 0, total_its = 0, mn = 1 << 30, mx = 0;
+  // Iterations until the response changes by less than 1e-3: a looser test, closer to
+  // what a 1988 code could afford.
+  int loose_total = 0, loose_mn = 1 << 30, loose_mx = 0;
   for (const char* id : kFamilies) {
     const Run& r = runs.at(id);
     if (!r.done) continue;
@@ -637,6 +640,15 @@ void WriteConvergence(Report& rep, const std::map<std::string, Run>& runs) {
         total_its += its;
         mn = std::min(mn, its);
         mx = std::max(mx, its);
+        if (p) {
+          const auto& h = p->result.response.history;
+          int k = 0;
+          while (k < static_cast<int>(h.size()) && !(h[k].response_change < 1e-3)) ++k;
+          const int loose = std::min(k + 1, its);
+          loose_total += loose;
+          loose_mn = std::min(loose_mn, loose);
+          loose_mx = std::max(loose_mx, loose);
+        }
         rows += good ? fmt::format(" {} |", its) : fmt::format(" FAILED ({}) |", its);
       }
       rows += "\n";
@@ -659,8 +671,11 @@ void WriteConvergence(Report& rep, const std::map<std::string, Run>& runs) {
       "(160 in all, 3.3 on average). **Ours:** {} of {} converged, in {} to {} iterations "
       "({} in all, {:.1f} on average). Our count includes the last, confirming iteration, and "
       "our stopping test (relative response change and exponent change below 1e-5) is "
-      "probably tighter than the paper's. **Verdict: {}.**\n\n",
-      ok, n, mn, mx, total_its, static_cast<double>(total_its) / n,
+      "probably tighter than the paper's: stopping at the first iteration whose response "
+      "changes by less than 1e-3 would take {} to {} iterations ({} in all). **Verdict: {}.**"
+      "\n\n",
+      ok, n, mn, mx, total_its, static_cast<double>(total_its) / n, loose_mn, loose_mx,
+      loose_total,
       all ? "reproduced (convergence in every case; more iterations)" : "not reproduced");
   rep.findings_.push_back(
       {"Convergence", "all procedures converge, in 2-4 iterations.",
