@@ -223,11 +223,16 @@ void RegisterSweep(CLI::App& app) {
     progress->Finish();
     SweepOutput out = WriteSweepOutput(a->output, base.name, spec, r,
                                        {.plots = !a->no_plots, .tip_mu = a->tip_mu});
-    std::cout << fmt::format("Sweep of '{}': {} points on {} threads in {}, {} failed\n\n",
-                             base.name, r.points.size(), r.jobs, FormatDuration(r.seconds),
-                             r.failed());
-    std::cout << SweepSummaryTable(spec, r) << "\n";
-    ReportFiles(out);
+    if (a->common.format == "json") {
+      std::cout << SweepJson(base.name, spec, r).dump(2) << "\n";
+      WarnPlots(out.no_gnuplot, out.plot_warning);
+    } else {
+      std::cout << fmt::format("Sweep of '{}': {} points on {} threads in {}, {} failed\n\n",
+                               base.name, r.points.size(), r.jobs, FormatDuration(r.seconds),
+                               r.failed());
+      std::cout << SweepSummaryTable(spec, r) << "\n";
+      ReportFiles(out);
+    }
     if (r.failed() > 0) g_status = 1;
   });
 }
@@ -238,7 +243,7 @@ void RegisterPaper(CLI::App& app) {
       "Recompute Celi & Friedmann (1988): Table 1 and Figures 1 to 12 from the shipped\n"
       "baselines, with CSV data, plots and DIR/REPORT.md comparing each with the paper.");
   auto only = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>("paper");
+  auto out = std::make_shared<std::string>("out/paper");
   auto jobs = std::make_shared<int>(0);
   auto no_plots = std::make_shared<bool>(false);
   cmd->add_option("--only", *only, "Items to run, e.g. table1,fig4,fig5 (default: all)")
