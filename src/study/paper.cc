@@ -887,6 +887,12 @@ PaperSummary RunPaper(const PaperOptions& opt) {
       "give (c/R, k_m, C_d0, flat-plate area) are our choices, listed in docs/theory.md. Every "
       "number below is computed by this run; the paper's numbers are quoted as such.\n\n"
       "## Summary: the paper's findings, and whether we reproduce them\n\n"
+      "How the verdicts are decided: a statement about stability is *reproduced* when it "
+      "holds at every advance ratio of the figure (or, for an instability, when the real part "
+      "crosses zero), *partly* when it holds at some (or the predicted instability stays within 0.005-0.01 per rev of neutral); a \"large\" or \"sharp\" increase of "
+      "the tip torsion is a peak-to-peak ratio of at least 1.5 (partly: above 1.1); Table 1 "
+      "is reproduced within the paper's own 11 % spread between its two programs (partly: "
+      "25 %).\n\n"
       "| item | the paper | ours | verdict |\n| --- | --- | --- | --- |\n",
       rep.summary_.analyses, rep.summary_.seconds, rep.summary_.jobs);
   for (const Finding& f : rep.findings_)
