@@ -166,3 +166,30 @@ TEST(CliPaperTest, UnknownItemExitsTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliSweepTest, WithoutGnuplotTheDataIsWrittenWithOneWarning) {
+  const std::string dir = testing::TempDir() + "/cli_sweep_nognuplot";
+  std::system(("rm -rf " + dir).c_str());
+  // Run with an empty PATH: no gnuplot can be found.
+  const std::string cmd = "env PATH=/nonexistent " + std::string(ROTORAERO_BINARY) + " sweep " +
+                          Case("rigid-flap.toml") + " --mu 0,0.1 -o " + dir + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::string out;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe.get())) > 0) out.append(buf.data(), n);
+  const int status = WEXITSTATUS(pclose(pipe.release()));
+  EXPECT_EQ(status, 0) << out;
+  size_t count = 0;
+  for (size_t p = out.find("gnuplot not found"); p != std::string::npos;
+       p = out.find("gnuplot not found", p + 1))
+    ++count;
+  EXPECT_EQ(count, 1u) << out;
+  EXPECT_TRUE(std::ifstream(dir + "/results.csv").good());
+  EXPECT_TRUE(std::ifstream(dir + "/real_flap1.gp").good());
+  EXPECT_FALSE(std::ifstream(dir + "/real_flap1.png").good());
+}
+
+}  // namespace
