@@ -1,6 +1,8 @@
 #include "solve/analysis.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fmt/format.h>
 
 #include "core/constants.h"
@@ -39,6 +41,67 @@ bool TakeTrim(TrimResult trim, double mu, AnalysisResult* r) {
   return true;
 }
 
+// Tracking matches eigenvectors one by one, so the two real multipliers of a pair locked
+// at j/2 per rev can take two labels, leaving a complex mode unlabelled. The pair is one
+// mode: it keeps the label whose previous real part is nearest the pair's mean (the
+// trace, 2 zeta, is continuous through the lock), and the complex mode takes the other.
+void ResolveLockedPairs(const std::vector<IdentifiedMode>& previous,
+                        std::vector<IdentifiedMode>* modes) {
+  auto previous_zeta = [&](const std::string& label) {
+    double sum = 0.0;
+    int n = 0;
+    for (const IdentifiedMode& p : previous)
+      if (p.label == label) {
+        sum += p.zeta;
+        ++n;
+      }
+    return n ? sum / n : std::numeric_limits<double>::quiet_NaN();
+  };
+  auto previous_omega = [&](const std::string& label) {
+    for (const IdentifiedMode& p : previous)
+      if (p.label == label) return p.omega;
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+  for (size_t a = 0; a < modes->size(); ++a)
+    for (size_t b = a + 1; b < modes->size(); ++b) {
+      IdentifiedMode& ma = (*modes)[a];
+      IdentifiedMode& mb = (*modes)[b];
+      if (!ma.is_real || !mb.is_real || ma.label.empty() || mb.label.empty() ||
+          ma.label == mb.label || std::abs(ma.omega_principal - mb.omega_principal) > 1e-12)
+        continue;
+      auto free = std::find_if(modes->begin(), modes->end(), [](const IdentifiedMode& m) {
+        return m.label.empty() && !m.is_real;
+      });
+      const double za = previous_zeta(ma.label), zb = previous_zeta(mb.label);
+      if (free == modes->end() || !std::isfinite(za) || !std::isfinite(zb)) continue;
+      const double mean = 0.5 * (ma.zeta + mb.zeta);
+      IdentifiedMode& keeper = std::abs(za - mean) <= std::abs(zb - mean) ? ma : mb;
+      IdentifiedMode& other = &keeper == &ma ? mb : ma;
+      // The complex mode takes the other label, on the branch nearest its previous frequency.
+      IdentifiedMode& c = *free;
+      c.label = other.label;
+      c.type = other.type;
+      c.reference = other.reference;
+      c.participation = c.participations(c.reference);
+      const double target = previous_omega(other.label);
+      double best = c.omega;
+      for (int j = static_cast<int>(std::floor(target)) - 1; j <= std::ceil(target) + 1; ++j)
+        for (double w : {j + c.omega_principal, j - c.omega_principal})
+          if (w >= 0 && std::abs(w - target) < std::abs(best - target)) best = w;
+      c.omega = best;
+      c.ambiguous = true;
+      c.note = "takes '" + other.label + "' from the real pair of '" + keeper.label + "'";
+      other.label = keeper.label;
+      other.type = keeper.type;
+      other.reference = keeper.reference;
+      other.participation = other.participations(other.reference);
+      other.omega = keeper.omega;
+      other.ambiguous = true;
+      other.note = "real multiplier pair of " + keeper.label + " (frequency locked at " +
+                   fmt::format("{:g}", keeper.omega) + "/rev)";
+    }
+}
+
 }  // namespace
 
 std::vector<IdentifiedMode> LabelModes(const std::vector<FloquetExponent>& exponents,
@@ -52,6 +115,7 @@ std::vector<IdentifiedMode> LabelModes(const std::vector<FloquetExponent>& expon
   std::vector<IdentifiedMode> modes = previous && !previous->empty()
                                           ? TrackModes(*previous, exponents, reference, mo)
                                           : IdentifyModes(exponents, reference, mo);
+  if (previous && !previous->empty()) ResolveLockedPairs(*previous, &modes);
   // A complex pair whose frequency locks onto j/2 per rev splits into two real
   // multipliers; both belong to the same mode, so the second takes the first's label.
   for (IdentifiedMode& m : modes) {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -199,6 +200,27 @@ TEST(SweepTest, ElasticBladeLabelsStayConsistentAlongMu) {
     EXPECT_NEAR(omega(1, l), omega(0, l), 0.05) << l;
     EXPECT_NEAR(omega(2, l), omega(1, l), 0.05) << l;
   }
+}
+
+// Stiff blade with the CG behind the EA: flap1 and lag1 lock onto 1.5/rev in turn at
+// high mu (real multiplier pairs). Tracked from hover, every point still carries each of
+// the six labels exactly once as a curve (primary row), and no exponent is left unlabelled.
+TEST(SweepTest, EveryLabelSurvivesFrequencyLocks) {
+  SweepSpec spec = ParseSweepSpec("0:0.5:0.05", {"blade.x_I=-0.05"});
+  SweepResult r = RunSweep(Loader("stiff-inplane.toml"), spec, {.jobs = 2});
+  int locked = 0;
+  for (const SweepPointResult& p : r.points) {
+    ASSERT_TRUE(p.result.ok()) << p.result.failure;
+    std::map<std::string, int> count;
+    for (const auto& m : p.result.modes) {
+      EXPECT_FALSE(m.label.empty()) << "mu " << p.result.mu;
+      ++count[m.label];
+      locked += m.is_real;
+    }
+    EXPECT_EQ(count.size(), 6u) << "mu " << p.result.mu;
+    for (const auto& [label, n] : count) EXPECT_LE(n, 2) << label << " at mu " << p.result.mu;
+  }
+  EXPECT_GT(locked, 0);  // the case does exercise the locks
 }
 
 }  // namespace
