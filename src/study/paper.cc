@@ -146,28 +146,40 @@ const std::vector<Figure>& Figures() {
   return f;
 }
 
+// The four families of Figs. 4-12 ("stiff-x_I": the stiff blade with x_I = -0.05, 0,
+// +0.05 c), each assembled from its blade's baseline run and its offsets run, so the
+// baseline is computed once per blade.
 const char* kFamilies[] = {"stiff-x_I", "stiff-x_A", "soft-x_I", "soft-x_A"};
+const char* kFigureRuns[] = {"stiff-baseline", "stiff-x_I-offsets", "stiff-x_A-offsets",
+                             "soft-baseline",  "soft-x_I-offsets",  "soft-x_A-offsets"};
+
+std::string BladeName(const std::string& family) { return family.substr(0, family.find('-')); }
+std::string FamilyKey(const std::string& family) {
+  return "blade." + family.substr(family.find('-') + 1);
+}
 
 // The runs each item needs.
 std::vector<std::string> Needs(const std::string& item) {
   if (item == "table1") return {"validation"};
   if (item == "fig1") return {"validation", "validation-coupled"};
-  if (item == "fig2") return {"stiff-x_I", "stiff-x_A", "soft-x_I", "soft-x_A"};
+  if (item == "fig2") return {std::begin(kFigureRuns), std::end(kFigureRuns)};
   if (item == "fig3") return {"tolerance-stiff", "tolerance-soft"};
   for (const Figure& f : Figures())
-    if (item == fmt::format("fig{}", f.number)) return {f.run};
+    if (item == fmt::format("fig{}", f.number))
+      return {BladeName(f.run) + "-baseline", f.run + "-offsets"};
   return {};
 }
 
 std::map<std::string, Run> AllRuns() {
   std::map<std::string, Run> runs;
-  for (const char* id : kFamilies) {
+  for (const char* id : kFigureRuns) {
     Run r;
     r.id = id;
     const std::string s = id;
-    r.blade = s.rfind("stiff", 0) == 0 ? BladeKind::kStiff : BladeKind::kSoft;
+    r.blade = BladeName(s) == "stiff" ? BladeKind::kStiff : BladeKind::kSoft;
     r.spec.mu = FigureMu();
-    r.spec.vary = {{s.substr(s.find('-') + 1) == "x_I" ? "blade.x_I" : "blade.x_A", kOffsets}};
+    if (s.find("offsets") != std::string::npos)
+      r.spec.vary = {{FamilyKey(s.substr(0, s.rfind('-'))), {kOffsets.front(), kOffsets.back()}}};
     runs[id] = r;
   }
   Run v;
@@ -189,6 +201,31 @@ std::map<std::string, Run> AllRuns() {
     runs[t.id] = t;
   }
   return runs;
+}
+
+// A family as if swept over x = -0.05, 0, +0.05 c: the offsets run's points with the
+// baseline's (as x = 0) in between, renumbered in sweep order.
+Run AssembleFamily(const std::string& id, const Run& baseline, const Run& offsets) {
+  Run f;
+  f.id = id;
+  f.blade = baseline.blade;
+  f.spec.mu = FigureMu();
+  f.spec.vary = {{FamilyKey(id), kOffsets}};
+  f.done = true;
+  f.result.jobs = offsets.result.jobs;
+  f.result.seconds = baseline.result.seconds + offsets.result.seconds;
+  const int nmu = static_cast<int>(FigureMu().size());
+  for (int vi = 0; vi < static_cast<int>(kOffsets.size()); ++vi) {
+    const double v = kOffsets[vi];
+    for (int m = 0; m < nmu; ++m) {
+      SweepPointResult p = v == 0.0 ? baseline.result.points[m]
+                                    : offsets.result.points[(v < 0 ? 0 : 1) * nmu + m];
+      p.point.index = vi * nmu + m;
+      p.point.values = {{FamilyKey(id), FormatOverrideValue(v), v, vi}};
+      f.result.points.push_back(std::move(p));
+    }
+  }
+  return f;
 }
 
 std::vector<std::string> NeededRuns(const std::vector<std::string>& items) {
@@ -501,7 +538,7 @@ void WriteFigure1(Report& rep, const Run& v, const Run& vc) {
 void WriteFigure2(Report& rep, const std::map<std::string, Run>& runs) {
   PhaseTimes total;
   int n = 0;
-  for (const char* id : kFamilies)
+  for (const char* id : kFigureRuns)
     for (const SweepPointResult& p : runs.at(id).result.points) {
       total += p.result.times;
       ++n;
@@ -628,7 +665,8 @@ void WriteConvergence(Report& rep, const std::map<std::string, Run>& runs) {
     const Run& r = runs.at(id);
     if (!r.done) continue;
     for (double v : kOffsets) {
-      if (v == 0.0 && r.short_key() == "x_A") continue;  // the baseline, once per blade
+      // The baseline once per blade.
+      if (v == 0.0 && r.short_key() == "x_A" && runs.at(BladeName(r.id) + "-x_I").done) continue;
       rows += fmt::format("| {} | {} |", r.blade == BladeKind::kStiff ? "stiff" : "soft",
                           v == 0.0 ? "baseline" : OffsetTitle(r, v));
       for (double mu : kProcedureMu) {
@@ -846,11 +884,16 @@ PaperSummary RunPaper(const PaperOptions& opt) {
     r.done = true;
     rep.summary_.analyses += static_cast<int>(r.result.points.size());
     if (!r.tolerance_study) rep.summary_.failed += r.result.failed();
-    if (!r.tolerance_study && r.id.rfind("validation", 0) != 0) {
-      rep.Csv(r.id + ".csv", SweepExponentTable(r.spec, r.result));
-      rep.Csv(r.id + "_tip.csv", SweepTipTable(r.spec, r.result));
-      rep.Csv(r.id + "_points.csv", SweepPointTable(r.spec, r.result));
-    }
+  }
+  for (const char* id : kFamilies) {
+    const Run& base = runs.at(BladeName(id) + "-baseline");
+    const Run& offsets = runs.at(std::string(id) + "-offsets");
+    Run& f = runs[id];
+    if (!base.done || !offsets.done) continue;
+    f = AssembleFamily(id, base, offsets);
+    rep.Csv(f.id + ".csv", SweepExponentTable(f.spec, f.result));
+    rep.Csv(f.id + "_tip.csv", SweepTipTable(f.spec, f.result));
+    rep.Csv(f.id + "_points.csv", SweepPointTable(f.spec, f.result));
   }
 
   auto has = [&](const std::string& item) {

@@ -41,10 +41,11 @@ TEST(PaperItemsTest, ParsesListsInReportOrder) {
 TEST(PaperItemsTest, CountsTheAnalysesEachItemNeeds) {
   EXPECT_EQ(PaperAnalysisCount({"table1"}), 1);
   EXPECT_EQ(PaperAnalysisCount({"table1", "fig1"}), 2);
-  EXPECT_EQ(PaperAnalysisCount({"fig4", "fig5"}), 33);       // 3 offsets x 11 mu
+  EXPECT_EQ(PaperAnalysisCount({"fig4", "fig5"}), 33);  // 3 offsets x 11 mu
   EXPECT_EQ(PaperAnalysisCount({"fig10", "fig11", "fig12"}), 33);
   EXPECT_EQ(PaperAnalysisCount({"fig3"}), 60);               // 2 blades x 6 e_R x 5 mu
-  EXPECT_EQ(PaperAnalysisCount(ParsePaperItems("")), 1 + 1 + 4 * 33 + 60);
+  EXPECT_EQ(PaperAnalysisCount({"fig4", "fig6"}), 11 + 22 + 22);  // one baseline per blade
+  EXPECT_EQ(PaperAnalysisCount(ParsePaperItems("")), 1 + 1 + 2 * (11 + 22 + 22) + 60);
 }
 
 TEST(PaperTest, Table1AndFigure1Report) {
