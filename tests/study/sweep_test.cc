@@ -185,6 +185,12 @@ TEST(SweepTest, ElasticBladeLabelsStayConsistentAlongMu) {
                                                "torsion1"}));
   for (const SweepPointResult& p : r.points) {
     ASSERT_TRUE(p.result.ok()) << p.result.failure;
+    // Every phase of Fig. 2 is timed, and the phases add up to no more than the point.
+    const PhaseTimes& t = p.result.times;
+    for (Phase ph : {Phase::kTrim, Phase::kModes, Phase::kStructural, Phase::kAerodynamic,
+                     Phase::kProjection, Phase::kSolver})
+      EXPECT_GT(t[ph], 0.0) << PhaseName(ph);
+    EXPECT_LE(t.total(), p.seconds);
     std::vector<std::string> labels;
     for (const auto& m : p.result.modes) labels.push_back(m.label);
     std::sort(labels.begin(), labels.end());
