@@ -266,6 +266,16 @@ void RegisterPaper(CLI::App& app) {
     progress.Finish();
     std::cout << fmt::format("Celi & Friedmann (1988): {} analyses on {} threads in {}, {} failed\n",
                              s.analyses, s.jobs, FormatDuration(s.seconds), s.failed);
+    for (const auto& v : s.verdicts) {
+      std::string paper = v.paper;
+      if (paper.size() > 70) {
+        size_t cut = 67;
+        while (cut > 0 && (static_cast<unsigned char>(paper[cut]) & 0xC0) == 0x80) --cut;
+        paper = paper.substr(0, cut) + "...";  // at a UTF-8 character boundary
+      }
+      std::cout << fmt::format("  {:<13} {:<18} {}\n", v.item,
+                               v.verdict.substr(0, v.verdict.find(" (")), paper);
+    }
     std::cout << "  report: " << (std::filesystem::path(*out) / "REPORT.md").string() << "\n";
     WarnPlots(s.no_gnuplot, s.plot_warning);
     if (s.failed > 0) g_status = 1;

@@ -440,7 +440,7 @@ void AddFindings(Report& rep, const std::map<std::string, Run>& runs, const Figu
           fmt::format("ζ_F1 at μ = 0.5: {} (x_A = -0.05 c), {} (0), {} (+0.05 c).",
                       F5(r.Zeta(-0.05, 0.5, "flap1")), F5(r.Zeta(0, 0.5, "flap1")),
                       F5(r.Zeta(0.05, 0.5, "flap1"))),
-          "no statement to test");
+          "no claim to test");
       break;
     case 12:
       ratio_finding(0.05, "moving the AC ahead of the EA is very similar to moving the CG "
@@ -938,8 +938,10 @@ PaperSummary RunPaper(const PaperOptions& opt) {
       "25 %).\n\n"
       "| item | the paper | ours | verdict |\n| --- | --- | --- | --- |\n",
       rep.summary_.analyses, rep.summary_.seconds, rep.summary_.jobs);
-  for (const Finding& f : rep.findings_)
+  for (const Finding& f : rep.findings_) {
     head += fmt::format("| {} | {} | {} | {} |\n", f.item, f.paper, f.ours, f.verdict);
+    rep.summary_.verdicts.push_back({f.item, f.verdict, f.paper});
+  }
   head += "\n";
   if (rep.summary_.no_gnuplot)
     head += "*gnuplot was not found: the data and the plot scripts (.gp) are written, the "

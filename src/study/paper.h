@@ -36,6 +36,11 @@ struct PaperSummary {
   bool no_gnuplot = false;
   std::string plot_warning;
   std::vector<std::filesystem::path> files;  // REPORT.md first
+  // One line per finding of the report's summary: "Fig. 4", its verdict, the paper's words.
+  struct Verdict {
+    std::string item, verdict, paper;
+  };
+  std::vector<Verdict> verdicts;
 };
 
 // Number of analyses RunPaper will run for `items` (for a progress total).
