@@ -327,6 +327,16 @@ void TipFigure(Report& rep, const Run& run, const Figure& f) {
                            *std::max_element(t.begin(), t.end()), run.TipPeakToPeak(v, f.tip_mu));
   }
   rep.md_ += "\n";
+  for (double v : kOffsets) {
+    const SweepPointResult* p = run.At(v, f.tip_mu);
+    const IdentifiedMode* m = p ? LeastStable(p->result) : nullptr;
+    if (m && m->zeta > 0)
+      rep.md_ += fmt::format(
+          "*At {} the blade is unstable at this advance ratio ({} real part {:+.4f}/rev): the "
+          "periodic response exists and is what quasilinearization finds, but a perturbed "
+          "blade would not settle on it.*\n\n",
+          OffsetTitle(run, v), m->label.empty() ? "?" : m->label, m->zeta);
+  }
 }
 
 std::string Verdict(bool full, bool part) {
