@@ -61,6 +61,8 @@ struct SweepSpec {
 
   // Product of the axis sizes (1 with nothing varied).
   std::size_t NumPoints() const;
+  // Points of one line of constant --vary values: consecutive in Points().
+  int PointsPerLine() const { return mu.empty() ? 1 : static_cast<int>(mu.size()); }
   // The Cartesian product, first --vary outermost and mu innermost (fastest), so
   // consecutive points step in mu with everything else fixed.
   std::vector<SweepPoint> Points() const;

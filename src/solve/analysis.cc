@@ -41,6 +41,18 @@ bool TakeTrim(TrimResult trim, double mu, AnalysisResult* r) {
   return true;
 }
 
+// `m` is the second real multiplier of the mode `keeper` (a pair locked at j/2 per rev).
+void JoinLockedPair(const IdentifiedMode& keeper, IdentifiedMode* m) {
+  m->label = keeper.label;
+  m->type = keeper.type;
+  m->reference = keeper.reference;
+  m->participation = m->participations(m->reference);
+  m->omega = keeper.omega;
+  m->ambiguous = true;
+  m->note = "real multiplier pair of " + keeper.label + " (frequency locked at " +
+            fmt::format("{:g}", keeper.omega) + "/rev)";
+}
+
 // Tracking matches eigenvectors one by one, so the two real multipliers of a pair locked
 // at j/2 per rev can take two labels, leaving a complex mode unlabelled. The pair is one
 // mode: it keeps the label whose previous real part is nearest the pair's mean (the
@@ -91,14 +103,7 @@ void ResolveLockedPairs(const std::vector<IdentifiedMode>& previous,
       c.omega = best;
       c.ambiguous = true;
       c.note = "takes '" + other.label + "' from the real pair of '" + keeper.label + "'";
-      other.label = keeper.label;
-      other.type = keeper.type;
-      other.reference = keeper.reference;
-      other.participation = other.participations(other.reference);
-      other.omega = keeper.omega;
-      other.ambiguous = true;
-      other.note = "real multiplier pair of " + keeper.label + " (frequency locked at " +
-                   fmt::format("{:g}", keeper.omega) + "/rev)";
+      JoinLockedPair(keeper, &other);
     }
 }
 
@@ -123,14 +128,7 @@ std::vector<IdentifiedMode> LabelModes(const std::vector<FloquetExponent>& expon
     for (const IdentifiedMode& other : modes)
       if (&other != &m && other.is_real && !other.label.empty() &&
           std::abs(other.omega_principal - m.omega_principal) < 1e-12) {
-        m.label = other.label;
-        m.type = other.type;
-        m.reference = other.reference;
-        m.participation = m.participations(m.reference);
-        m.omega = other.omega;
-        m.ambiguous = true;
-        m.note = "real multiplier pair of " + other.label + " (frequency locked at " +
-                 fmt::format("{:g}", other.omega) + "/rev)";
+        JoinLockedPair(other, &m);
         break;
       }
   }

@@ -4,10 +4,8 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <limits>
 #include <map>
-#include <optional>
 
 #include <fmt/format.h>
 
@@ -290,9 +288,8 @@ void ExponentFigure(Report& rep, const Run& run, const Figure& f) {
                          "primary = 1)\n\n",
                          f.number, f.caption, run.id, f.mode);
   rep.Image(name, fmt::format("Fig. {}", f.number));
-  rep.md_ += fmt::format("| μ | {} |\n| --- | --- | --- | --- |\n",
-                         fmt::format("{} | {} | {}", OffsetTitle(run, -0.05), OffsetTitle(run, 0),
-                                     OffsetTitle(run, 0.05)));
+  rep.md_ += fmt::format("| μ | {} | {} | {} |\n| --- | --- | --- | --- |\n",
+                         OffsetTitle(run, -0.05), OffsetTitle(run, 0), OffsetTitle(run, 0.05));
   for (double mu : FigureMu())
     rep.md_ += fmt::format("| {} | {} | {} | {} |\n", FormatDouble(mu),
                            F5(run.Zeta(-0.05, mu, f.mode)), F5(run.Zeta(0, mu, f.mode)),
@@ -600,7 +597,13 @@ void WriteFigure3(Report& rep, const std::map<std::string, Run>& runs) {
   const Run& rs = runs.at("tolerance-stiff");
   const Run& rf = runs.at("tolerance-soft");
   CsvTable t({"e_R", "min", "mean", "max", "iterations", "runs", "converged", "max_dzeta"});
-  std::string rows, loosest;
+  std::string rows;
+  struct Stat {
+    double mean;
+    int converged, runs;
+    double dzeta;
+  };
+  std::vector<Stat> stats;  // per tolerance, loosest first
   for (double tol : kTolerances) {
     long mn = std::numeric_limits<long>::max(), mx = 0;
     double sum = 0;
@@ -630,12 +633,14 @@ void WriteFigure3(Report& rep, const std::map<std::string, Run>& runs) {
               static_cast<std::int64_t>(conv), dz});
     rows += fmt::format("| {} | {} | {:.0f} | {} | {} | {} of {} | {:.1e} |\n", FormatDouble(tol),
                         mn, mean, mx, its, conv, nruns, dz);
-    if (loosest.empty())
-      loosest = fmt::format("at e_R = {} {:.0f} evaluations per iteration against {{}} at 1e-10, "
-                            "{} of {} runs converge, largest change of a real part {:.1e}",
-                            FormatDouble(tol), mean, conv, nruns, dz);
-    if (tol == kTolerances.back()) loosest = fmt::format(fmt::runtime(loosest), fmt::format("{:.0f}", mean));
+    stats.push_back({mean, conv, nruns, dz});
   }
+  const Stat& loose = stats.front();
+  const std::string loosest = fmt::format(
+      "at e_R = {} {:.0f} evaluations per iteration against {:.0f} at {}, {} of {} runs "
+      "converge, largest change of a real part {:.1e}",
+      FormatDouble(kTolerances.front()), loose.mean, stats.back().mean,
+      FormatDouble(kTolerances.back()), loose.converged, loose.runs, loose.dzeta);
   rep.Csv("fig03.csv", t);
   PlotSpec ps{.title = "Fig. 3: right-hand-side evaluations per quasilinearization iteration",
               .x = "e_R", .x_axis = {"relative error bound e_R (= e_A)", ""},

@@ -71,7 +71,7 @@ SweepResult RunSweep(const std::function<Case(const std::vector<std::string>&)>&
   if (options.on_start) options.on_start(n);
 
   // Lines of constant non-mu values: consecutive points (mu is innermost).
-  const int per_line = std::max<int>(1, static_cast<int>(spec.mu.size()));
+  const int per_line = spec.PointsPerLine();
   const int lines = (n + per_line - 1) / per_line;
   std::vector<std::optional<Structure>> structures(lines);
   ParallelFor(lines, out.jobs, [&](int l) {

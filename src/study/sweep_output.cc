@@ -172,9 +172,9 @@ std::string LineTitle(const SweepPoint& first) {
 }
 
 std::vector<int> LineStarts(const SweepSpec& spec, const SweepResult& r) {
-  const int per_line = std::max<int>(1, static_cast<int>(spec.mu.size()));
   std::vector<int> starts;
-  for (int i = 0; i < static_cast<int>(r.points.size()); i += per_line) starts.push_back(i);
+  for (int i = 0; i < static_cast<int>(r.points.size()); i += spec.PointsPerLine())
+    starts.push_back(i);
   return starts;
 }
 
