@@ -35,12 +35,32 @@ QuasiSteadyAero::QuasiSteadyAero(double lift_slope, double drag_coefficient,
   }
 }
 
-// Greenberg (1947) with C(k) = 1, written with the section-frame velocities of the
-// interface; the derivation is in docs/theory.md ("Section aerodynamics").
+// Reversed flow (u_T < 0): the air meets the trailing edge, which acts as the leading
+// edge. The loads are those of the mirror-image section (chord reversed, eta -> -eta) in
+// forward flow: u_T, the pitch rate and acceleration change sign, the aerodynamic centre
+// is the geometric 3/4-chord point (x_A -> 1/2 - x_A) and the downwash is taken at the
+// geometric 1/4-chord point; f_eta and m_xi change sign back. Hence the circulatory loads
+// carry |u_T| [Johnson 1980, Ch. 5], docs/theory.md Eq. (A15r).
 template <class T>
 SectionLoads<T> QuasiSteadyAero::Compute(const SectionKinematics<T>& k, const SectionGeometry& g,
                                          double air_density) const {
-  using std::abs;
+  if (!(Value(k.u_T) < 0.0)) return ComputeForward(k, g, air_density);
+  SectionKinematics<T> m = k;
+  m.u_T = -k.u_T;
+  m.pitch_rate = -k.pitch_rate;
+  m.pitch_accel = -k.pitch_accel;
+  SectionLoads<T> l = ComputeForward(m, {g.chord, 0.5 - g.x_A}, air_density);
+  l.f_eta = -l.f_eta;
+  l.m_xi = -l.m_xi;
+  return l;
+}
+
+// Greenberg (1947) with C(k) = 1, written with the section-frame velocities of the
+// interface, for u_T >= 0; the derivation is in docs/theory.md ("Section aerodynamics").
+template <class T>
+SectionLoads<T> QuasiSteadyAero::ComputeForward(const SectionKinematics<T>& k,
+                                                const SectionGeometry& g,
+                                                double air_density) const {
   using std::atan2;
   using std::sqrt;
   const double rho = air_density;
@@ -58,7 +78,7 @@ SectionLoads<T> QuasiSteadyAero::Compute(const SectionKinematics<T>& k, const Se
   T moment_ac;     // C_m0 moment about the AC
   if (options_.angles == AngleForm::kSmallAngle) {
     normal_force = -(0.5 * rho * a_ * c) * k.u_T * w;
-    chord_force = (0.5 * rho * a_ * c) * w * w - (0.5 * rho * c * cd0_) * k.u_T * abs(k.u_T);
+    chord_force = (0.5 * rho * a_ * c) * w * w - (0.5 * rho * c * cd0_) * k.u_T * k.u_T;
     moment_ac = (0.5 * rho * c * c * cm0_) * k.u_T * k.u_T;
   } else {
     const T speed_sq = k.u_T * k.u_T + w * w;

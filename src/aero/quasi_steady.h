@@ -20,7 +20,10 @@
 //
 // (small-angle forms, AngleForm::kSmallAngle). AngleForm::kExact resolves the lift
 // a alpha U^2 rho c / 2, alpha = atan2(-w, u_T), and the drag exactly along and normal
-// to the relative wind (u_T, w); it is meant for u_T > 0 (no reverse flow).
+// to the relative wind (u_T, w). Both are written for u_T >= 0; in reversed flow
+// (u_T < 0) the loads are those of the mirror-image section, whose leading edge is the
+// geometric trailing edge (aerodynamic centre at the 3/4 chord, downwash at the 1/4
+// chord), so that the circulatory loads carry |u_T| (docs/theory.md Eq. (A15r)).
 //
 // References: [Greenberg 1947] NACA TN 1326; [Theodorsen 1935] NACA Report 496;
 // [Bisplinghoff et al. 1955] Aeroelasticity, Ch. 5; see docs/references.md.
@@ -58,6 +61,10 @@ class QuasiSteadyAero : public SectionModelFrom<QuasiSteadyAero> {
   const QuasiSteadyOptions& options() const { return options_; }
 
  private:
+  template <class T>
+  SectionLoads<T> ComputeForward(const SectionKinematics<T>& k, const SectionGeometry& g,
+                                 double air_density) const;
+
   double a_;
   double cd0_;
   double cm0_;

@@ -28,6 +28,9 @@ struct BladeProperties {
   Distribution GJ{0.0};       // GJ / (m0 Omega^2 R^4)
   Distribution km1{0.0};      // mass radius of gyration about the chord line / R
   Distribution km2{0.025};    // mass radius of gyration about the normal to the chord / R
+  // Tensile (area) radius of gyration about the elastic axis / R, for the tension-torsion
+  // (trapeze) stiffness N kA^2 (Hodges & Dowell 1974); 0 omits it, as [CF88] does.
+  Distribution kA{0.0};
   Distribution x_I{0.0};      // centre of mass ahead of the elastic axis, in chords
   Distribution x_A{0.0};      // aerodynamic centre ahead of the elastic axis, in chords
   Distribution twist_deg{0.0};  // built-in twist, degrees, added to the root pitch

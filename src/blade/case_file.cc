@@ -136,6 +136,7 @@ void CheckFields(const Case& c, const Checker& k) {
   k.Check("blade.GJ", b.GJ, AtLeast(0));
   k.Check("blade.km1", b.km1, Closed(0, 0.5));
   k.Check("blade.km2", b.km2, Closed(0, 0.5));
+  k.Check("blade.kA", b.kA, Closed(0, 0.5));
   k.Check("blade.x_I", b.x_I, Closed(-0.5, 0.5, "chords"));
   k.Check("blade.x_A", b.x_A, Closed(-0.5, 0.5, "chords"));
   k.Check("blade.twist_deg", b.twist_deg, Closed(-45, 45, "deg"));
@@ -403,6 +404,7 @@ const std::vector<Field>& Schema() {
       DistributionField("blade.GJ", [](Case& c) { return &c.blade.GJ; }),
       DistributionField("blade.km1", [](Case& c) { return &c.blade.km1; }),
       DistributionField("blade.km2", [](Case& c) { return &c.blade.km2; }),
+      DistributionField("blade.kA", [](Case& c) { return &c.blade.kA; }),
       DistributionField("blade.x_I", [](Case& c) { return &c.blade.x_I; }),
       DistributionField("blade.x_A", [](Case& c) { return &c.blade.x_A; }),
       DistributionField("blade.twist_deg", [](Case& c) { return &c.blade.twist_deg; }),

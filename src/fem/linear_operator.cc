@@ -53,6 +53,9 @@ std::vector<StationQuadraticForms> StationForms(const Mesh& mesh, double theta) 
     add(kW2, kW2, p.EI_flap * c * c + p.EI_lag * s * s);
     add(kV2, kW2, (p.EI_lag - p.EI_flap) * s * c);
     add(kPhi1, kPhi1, p.GJ);
+    // Tension-torsion (trapeze) stiffness N kA^2 (docs/theory.md Eq. (S4)); its terms of
+    // order kA^2 theta_tw' (through the foreshortening) are not in these forms.
+    add(kPhi1, kPhi1, tension(g) * p.kA_sq);
     // Centrifugal tension.
     add(kV1, kV1, tension(g));
     add(kW1, kW1, tension(g));

@@ -111,6 +111,8 @@ Mesh::Mesh(const BladeProperties& blade, int gauss_points, RootCondition root)
       p.e_g = blade.x_I(s) * blade.chord;
       p.x_A = blade.x_A(s);
       p.twist = blade.twist_deg(s) * kDegToRad;
+      p.twist_rate = blade.twist_deg.Slope(s) * kDegToRad / length_;
+      p.kA_sq = std::pow(blade.kA(s), 2);
       stations_.push_back(p);
     }
   }

@@ -31,6 +31,8 @@ struct StationProperties {
   double e_g;             // centre-of-mass offset ahead of the EA, in R (x_I * chord)
   double x_A;             // aerodynamic-centre offset ahead of the EA, in chords
   double twist;           // built-in twist, radians
+  double twist_rate;      // d(twist)/dx, radians per R
+  double kA_sq;           // squared tensile (area) radius of gyration about the EA, R^2
 };
 
 // Root boundary condition: cantilevered (hingeless, the paper's) or pinned in flap

@@ -62,6 +62,21 @@ Frame<T> SectionFrame(const Jet<T>& a, const Jet<T>& b, const Jet<T>& t) {
   return f;
 }
 
+// The section's angular velocity about its own axis e_xi, with its rate (value and
+// first derivative): the frame rates of R = Rz(a) Ry(-b) Rx(t) about e_xi, t' + a' sin b
+// (the Ry rate axis is normal to e_xi), plus the hub rotation Z = sin(beta_p) e_x +
+// cos(beta_p) e_z carried by the frame, Z . e_xi ~ sin(beta_p + w'). docs/theory.md Eq. (K1).
+template <class T>
+Jet<T> SectionSpin(const Jet<T>& t, const Jet<T>& a, const Frame<T>& fr, double cbt,
+                   double sbt) {
+  const Jet<T>& x0 = fr.e_xi[0];
+  const Jet<T>& sb = fr.e_xi[2];
+  Jet<T> w;
+  w.v = t.d + a.d * sb.v + sbt * x0.v + cbt * sb.v;
+  w.d = t.dd + a.dd * sb.v + a.d * sb.d + sbt * x0.d + cbt * sb.d;
+  return w;
+}
+
 template <class T>
 Jet<T> Pitch(double psi, const OperatingPoint& op, double twist, const Jet<T>& phi) {
   double c = std::cos(psi), s = std::sin(psi);
@@ -114,8 +129,9 @@ SectionKinematics<T> BladeOperator::AeroKinematics(double psi, const OperatingPo
   k.u_T = ut.v;
   k.u_P = up.v;
   k.u_P_dot = up.d;
-  k.pitch_rate = theta.d;
-  k.pitch_accel = theta.dd;
+  Jet<T> spin = SectionSpin(theta, f[kV1], fr, cbt, sbt);
+  k.pitch_rate = spin.v;
+  k.pitch_accel = spin.d;
   k.r = e + cbt * st.x;
   return k;
 }
@@ -132,13 +148,20 @@ void BladeOperator::Coefficients(double psi, const OperatingPoint& op,
   coeffs->assign(ns, {});
   for (auto& c : *coeffs) c.fill(T(0.0));
 
-  // Foreshortening u = -1/2 int_0^x (v'^2 + w'^2) at every station, as jets.
+  // Foreshortening u = -int_0^x [(v'^2 + w'^2)/2 + kA^2 (theta_tw' phi' + phi'^2/2)] at
+  // every station, as jets: the inextensibility of the mean axial fibre, which the twist
+  // of the off-axis fibres shortens (docs/theory.md Eq. (S4), Hodges & Dowell 1974).
   std::vector<Jet<T>> u(ns);
   if (terms.inertia || terms.aerodynamic) {
     std::vector<Jet<T>> integrand(ns);
     for (int g = 0; g < ns; ++g) {
       const auto& f = fields[g];
+      const auto& st = mesh_.stations()[g];
       integrand[g] = -0.5 * (f[kV1] * f[kV1] + f[kW1] * f[kW1]);
+      if (st.kA_sq != 0.0) {
+        Jet<T> trapeze = st.twist_rate * f[kPhi1] + 0.5 * (f[kPhi1] * f[kPhi1]);
+        integrand[g] = integrand[g] - st.kA_sq * trapeze;
+      }
     }
     const Eigen::MatrixXd& in = mesh_.inboard_integral();
     for (int g = 0; g < ns; ++g)
@@ -195,29 +218,35 @@ void BladeOperator::Coefficients(double psi, const OperatingPoint& op,
       using std::cos;
       using std::sin;
       const T s = sin(theta.v), co = cos(theta.v);
-      const T& v1 = f[kV1].v;
       const T& v2 = f[kV2].v;
       const T& w2 = f[kW2].v;
+      const T sw1 = sin(f[kW1].v);
       T k1 = w2 * co - v2 * s;  // flapwise curvature (EI_flap)
       T k2 = v2 * co + w2 * s;  // chordwise curvature (EI_lag)
-      T kx = f[kPhi1].v + w2 * v1;  // elastic twist rate (Hodges & Dowell)
+      T kx = ElasticTwistRate(f[kPhi1].v, v2, f[kW1].v);  // Eq. (S3)
       T m1 = st.EI_flap * k1, m2 = st.EI_lag * k2, mx = st.GJ * kx;
-      c[kV2] = c[kV2] - (-(m1 * s) + m2 * co);
-      c[kW2] = c[kW2] - (m1 * co + m2 * s) - mx * v1;
-      c[kV1] = c[kV1] - mx * w2;
+      // d kappa_x = dphi' + sin w' dv'' + v'' cos w' dw'.
+      c[kV2] = c[kV2] - (-(m1 * s) + m2 * co) - mx * sw1;
+      c[kW2] = c[kW2] - (m1 * co + m2 * s);
+      c[kW1] = c[kW1] - mx * v2 * cos(f[kW1].v);
       c[kPhi1] = c[kPhi1] - mx;
       c[kPhi] = c[kPhi] + (st.EI_flap - st.EI_lag) * k1 * k2;
     }
   }
-  // Tension N(x) = -int_x^L P0_x: the axial load's virtual work through du.
+  // Tension N(x) = -int_x^L P0_x: the axial load's virtual work through du, with du the
+  // variation of the foreshortening above.
   const Eigen::MatrixXd& out = mesh_.outboard_integral();
   for (int g = 0; g < ns; ++g) {
     T n(0.0);
     for (int h = 0; h < ns; ++h)
       if (out(g, h) != 0.0) n = n - out(g, h) * p0x[h];
     auto& c = (*coeffs)[g];
-    c[kV1] = c[kV1] - n * fields[g][kV1].v;
-    c[kW1] = c[kW1] - n * fields[g][kW1].v;
+    const auto& f = fields[g];
+    c[kV1] = c[kV1] - n * f[kV1].v;
+    c[kW1] = c[kW1] - n * f[kW1].v;
+    // Tension-torsion (trapeze), N kA^2 (theta_tw' + phi') dphi': Eq. (S4).
+    const auto& st = mesh_.stations()[g];
+    if (st.kA_sq != 0.0) c[kPhi1] = c[kPhi1] - (n * st.kA_sq) * (st.twist_rate + f[kPhi1].v);
   }
 }
 

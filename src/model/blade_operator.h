@@ -13,6 +13,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -22,6 +23,14 @@
 #include "model/jet.h"
 
 namespace rotoraero {
+
+// Elastic twist rate of the section frame R = Rz(v') Ry(-w') Rx(theta + phi):
+// e_eta' . e_zeta - theta_tw' = phi' + v'' sin w' (docs/theory.md Eq. (S3)).
+template <class T>
+T ElasticTwistRate(const T& phi1, const T& v2, const T& w1) {
+  using std::sin;
+  return phi1 + v2 * sin(w1);
+}
 
 // Pitch controls and flight condition at which the operator is evaluated.
 struct OperatingPoint {
