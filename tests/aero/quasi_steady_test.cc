@@ -246,6 +246,74 @@ TEST(QuasiSteadyAeroTest, ReverseFlowDragOpposesTheRelativeWind) {
   EXPECT_LT(aero.Loads(k, {kChord, 0.0}, 0.3).f_eta, 0.0);
 }
 
+// Reversed flow (u_T < 0) written out: thin-airfoil theory for the section whose leading
+// edge is the geometric trailing edge [Johnson 1980, Ch. 5: loads with |U_T|]. With
+// e = c (x_A - 1/4), d = c (1/2 - x_A), b = c/2 and U = |u_T|:
+//   downwash at the geometric 1/4 chord (x_A c ahead of the EA): w = u_P + x_A c theta'
+//   circulatory normal force -(rho a c / 2) U w at the geometric 3/4 chord (d behind),
+//   leading-edge suction towards the geometric trailing edge -(rho a c / 2) w^2,
+//   drag +(rho c / 2) C_d0 U^2 along +eta (the wind blows towards the leading edge),
+//   apparent mass as in forward flow with U in the pitch-rate (Munk) term,
+//   C_m0 of the mirrored section: -(rho c^2 / 2) C_m0 U^2.
+TEST(QuasiSteadyAeroTest, ReversedFlowLoadsAreThoseOfTheReversedAirfoil) {
+  const double rho = 0.31, a = 5.9, cd0 = 0.012, cm0 = -0.02;
+  const QuasiSteadyAero aero(a, cd0, cm0);
+  const double c = kChord, b = 0.5 * kChord;
+  for (double x_a : {0.0, 0.06, -0.1}) {
+    SectionKinematics<double> k = SampleKinematics();
+    k.u_T = -0.23;
+    const double u = 0.23, e = c * (x_a - 0.25), d = c * (0.5 - x_a);
+    const double w = k.u_P + x_a * c * k.pitch_rate;
+    const double normal = -(0.5 * rho * a * c) * u * w;
+    const double accel = k.u_P_dot + e * k.pitch_accel;
+    const double m_nc = -rho * kPi * b * b *
+                        (e * accel + 0.5 * b * u * k.pitch_rate + b * b / 8.0 * k.pitch_accel);
+    const SectionLoads<double> f = aero.Loads(k, {c, x_a}, rho);
+    EXPECT_NEAR(f.f_zeta, normal - rho * kPi * b * b * accel, 1e-15) << x_a;
+    EXPECT_NEAR(f.f_eta, -(0.5 * rho * a * c) * w * w + 0.5 * rho * c * cd0 * u * u, 1e-15)
+        << x_a;
+    EXPECT_NEAR(f.m_xi, -(0.5 * rho * c * c * cm0) * u * u - d * normal + m_nc, 1e-16) << x_a;
+  }
+}
+
+// Flap damping: a section moving up (u_P increasing by the flap rate) is pushed down,
+// in normal and in reversed flow, for both angle forms; before the correction the
+// reversed section's circulatory lift used u_T and pushed it up.
+TEST(QuasiSteadyAeroTest, FlapDampingIsPositiveInNormalAndReversedFlow) {
+  for (AngleForm form : {AngleForm::kSmallAngle, AngleForm::kExact}) {
+    const QuasiSteadyAero aero(kLiftSlope, 0.01, 0.0, {form, false});
+    for (double u_t : {0.6, 0.05, -0.05, -0.4}) {
+      SectionKinematics<double> k{};
+      k.u_T = u_t;
+      k.u_P = 0.01;
+      const double h = 1e-7;
+      SectionKinematics<double> kp = k;
+      kp.u_P += h;
+      const double dfdup =
+          (aero.Loads(kp, {kChord, 0.03}, 0.3).f_zeta - aero.Loads(k, {kChord, 0.03}, 0.3).f_zeta) /
+          h;
+      // Expected: -(rho a c / 2) |u_T| (small angles, to O(u_P / u_T)).
+      EXPECT_LT(dfdup, 0.0) << u_t;
+      if (form == AngleForm::kSmallAngle) {
+        EXPECT_NEAR(dfdup, -0.5 * 0.3 * kLiftSlope * kChord * std::abs(u_t), 1e-8) << u_t;
+      }
+    }
+  }
+}
+
+// The normal force and the moment are continuous where the flow reverses (u_T = 0): the
+// circulatory terms vanish with |u_T|, the apparent-mass terms do not depend on it.
+TEST(QuasiSteadyAeroTest, NormalForceAndMomentAreContinuousThroughReversal) {
+  const QuasiSteadyAero aero(kLiftSlope, 0.01, -0.01);
+  SectionKinematics<double> k = SampleKinematics();
+  k.u_T = 1e-9;
+  const SectionLoads<double> fwd = aero.Loads(k, {kChord, 0.05}, 0.3);
+  k.u_T = -1e-9;
+  const SectionLoads<double> rev = aero.Loads(k, {kChord, 0.05}, 0.3);
+  EXPECT_NEAR(fwd.f_zeta, rev.f_zeta, 1e-10);
+  EXPECT_NEAR(fwd.m_xi, rev.m_xi, 1e-10);
+}
+
 TEST(QuasiSteadyAeroTest, RejectsInvalidCoefficients) {
   EXPECT_THROW(QuasiSteadyAero(0.0, 0.01, 0.0), InputError);
   EXPECT_THROW(QuasiSteadyAero(-1.0, 0.01, 0.0), InputError);

@@ -66,6 +66,52 @@ TEST(BladeOperatorTest, LinearPartEqualsExplicitOperators) {
   EXPECT_LT((Ryd + Ryd.transpose()).norm(), 1e-12 * Ry.norm());
 }
 
+// With the tension-torsion term (blade.kA > 0) the explicit operators carry the trapeze
+// stiffness N kA^2 in Kz(phi', phi') (docs/theory.md Eq. (S4)); untwisted, that is all
+// of its linear part.
+TEST(BladeOperatorTest, LinearPartWithTrapezeEqualsExplicitOperators) {
+  OperatingPoint op;
+  op.theta0 = 9.0 * kDegToRad;
+  Case c = CoupledCase(0.0);
+  c.blade.twist_deg = 0.0;
+  c.blade.kA = Distribution({0.0, 1.0}, {0.045, 0.03});
+  Structure s = BuildStructure(c);
+  auto sys = MakeBladeSystem(c, s, op, {});
+  const int n = sys->num_coordinates();
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+  Eigen::MatrixXd Ry, Ryd, Rydd;
+  sys->Residual(0.3, z, z, z, nullptr, &Ry, &Ryd, &Rydd);
+  LinearOperators ops = AssembleLinearOperators(s.mesh, op.theta0);
+  EXPECT_LT(RelDiff(Rydd, ops.mass), 1e-12);
+  EXPECT_LT(RelDiff(Ry, ops.stiffness), 1e-12);
+}
+
+// Uniform blade, torsion only, in the centrifugal field with tension N = (1 - x^2)/2:
+// the Rayleigh quotient of the trapeze term for the mode shape equals
+// int N kA^2 phi'^2 dx (independent integration of the same shape).
+TEST(BladeOperatorTest, TrapezeStiffnessIsTensionTimesKaSquared) {
+  Case c = LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml");
+  const double ka = 0.0375;
+  Case with = c;
+  with.blade.kA = ka;
+  Structure s = BuildStructure(c);
+  with.blade.GJ = s.targets.blade.GJ;
+  with.blade.targets.torsion1.reset();
+  Structure sw = BuildStructure(with);
+  LinearOperators a = AssembleLinearOperators(s.mesh, 0.0), b = AssembleLinearOperators(sw.mesh, 0.0);
+  Eigen::VectorXd phi = Eigen::VectorXd::Zero(s.mesh.num_dofs());
+  for (int d = 0; d < s.mesh.num_dofs(); ++d)
+    if (s.mesh.dof_type(d) == DofType::kTorsion) phi(d) = 0.3 + 0.01 * d;
+  const double added = phi.dot((b.stiffness - a.stiffness) * phi);
+  const Eigen::VectorXd p1 = s.mesh.field(kPhi1) * phi;
+  double reference = 0.0;
+  for (int g = 0; g < s.mesh.num_stations(); ++g) {
+    const double x = s.mesh.stations()[g].x;
+    reference += s.mesh.stations()[g].weight * 0.5 * (1.0 - x * x) * ka * ka * p1(g) * p1(g);
+  }
+  EXPECT_NEAR(added, reference, 1e-12 * reference);
+}
+
 // Static structural and centrifugal loads derive from a potential: the tangent
 // stiffness is symmetric at any deformed static state.
 TEST(BladeOperatorTest, StaticTangentStiffnessIsSymmetric) {
@@ -76,6 +122,14 @@ TEST(BladeOperatorTest, StaticTangentStiffnessIsSymmetric) {
   Eigen::VectorXd y = Random(n, 0.05, 3), z = Eigen::VectorXd::Zero(n);
   Eigen::MatrixXd Ry;
   f.sys->Residual(1.0, y, z, z, nullptr, &Ry, nullptr, nullptr);
+  EXPECT_LT((Ry - Ry.transpose()).norm(), 1e-11 * Ry.norm());
+  // Also with the tension-torsion term on a twisted blade: the trapeze work comes from
+  // the inextensibility constraint (Eq. S4), so it is conservative too.
+  Case c = CoupledCase(0.0);
+  c.blade.kA = 0.04;
+  Structure s = BuildStructure(c);
+  auto sys = MakeBladeSystem(c, s, op, {});
+  sys->Residual(1.0, y, z, z, nullptr, &Ry, nullptr, nullptr);
   EXPECT_LT((Ry - Ry.transpose()).norm(), 1e-11 * Ry.norm());
 }
 
