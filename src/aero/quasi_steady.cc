@@ -40,7 +40,8 @@ QuasiSteadyAero::QuasiSteadyAero(double lift_slope, double drag_coefficient,
 // forward flow: u_T, the pitch rate and acceleration change sign, the aerodynamic centre
 // is the geometric 3/4-chord point (x_A -> 1/2 - x_A) and the downwash is taken at the
 // geometric 1/4-chord point; f_eta and m_xi change sign back. Hence the circulatory loads
-// carry |u_T| [Johnson 1980, Ch. 5], docs/theory.md Eq. (A15r).
+// carry |u_T|, the usual reverse-flow form [Johnson 1980, Ch. 5]; docs/theory.md
+// Eq. (A15r).
 template <class T>
 SectionLoads<T> QuasiSteadyAero::Compute(const SectionKinematics<T>& k, const SectionGeometry& g,
                                          double air_density) const {

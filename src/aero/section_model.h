@@ -25,11 +25,14 @@ struct SectionKinematics {
                 // (i.e. the usual U_T, air coming at the leading edge)
   T u_P;        // component normal to the chord, positive downward through the section
                 // (the usual U_P: air coming from above gives positive u_P)
-  T pitch_rate;     // d(theta + phi)/dpsi of the section about the elastic axis
+  T pitch_rate;     // the section's angular velocity about the elastic axis e_xi in
+                    // inertial space: d(theta + phi)/dpsi plus the hub rotation carried
+                    // by a coned or flapped section, ~ sin(beta_p + w') (docs/theory.md
+                    // Eq. (K1))
   T u_P_dot;        // d(u_P)/dpsi, the total derivative of the section-frame component
                     // (it includes the frame's rotation, e.g. -u_T d(theta)/dpsi), for the
                     // noncirculatory terms
-  T pitch_accel;    // d^2(theta + phi)/dpsi^2
+  T pitch_accel;    // d(pitch_rate)/dpsi
   double r;         // spanwise station from the rotation axis (nondimensional)
 };
 

@@ -181,8 +181,12 @@ TEST(RigidBladeTrimTest, ClosedFormMatchesIntegratedSectionLoads) {
       k.u_T = ut;
       k.u_P = up - theta * ut;
       const SectionLoads<double> f = aero.Loads(k, {chord, 0.0}, rho);
-      const double fz_bar = f.f_zeta / (rho * a * chord);
-      const double fx_bar = (theta * f.f_zeta - f.f_eta) / (rho * a * chord);
+      // The closed form assumes no reverse flow (docs/theory.md section 9): the forward
+      // expressions everywhere. For these loads (no pitch rate, drag or C_m0) a reversed
+      // section's forward-flow loads are minus its reversed-flow loads (Eq. A15r).
+      const double sign = ut < 0.0 ? -1.0 : 1.0;
+      const double fz_bar = sign * f.f_zeta / (rho * a * chord);
+      const double fx_bar = sign * (theta * f.f_zeta - f.f_eta) / (rho * a * chord);
       fz += w[i] * fz_bar;
       fh += w[i] * (fx_bar * s - beta * fz_bar * c);
       moment += w[i] * r[i] * fz_bar;
