@@ -16,8 +16,18 @@ foreach(_t ${_tests})
   set(_labels ${_concern})
   if(_lab)
     string(REGEX REPLACE "^// ctest-labels:[ ]*" "" _extra "${_lab}")
+    separate_arguments(_extra)  # "slow verification": two labels
     list(APPEND _labels ${_extra})
   endif()
   add_dependencies(${_name} rotoraero)
-  gtest_discover_tests(${_name} PROPERTIES LABELS "${_labels}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${_name} PROPERTIES LABELS "${_concern}" DISCOVERY_TIMEOUT 60)
+  if(_lab)
+    # A list does not survive gtest_discover_tests' PROPERTIES (it arrives split into
+    # separate arguments), so the labels are set after discovery from the test list.
+    set(_lab_file "${CMAKE_CURRENT_BINARY_DIR}/${_name}_labels.cmake")
+    file(WRITE "${_lab_file}" "foreach(_t IN LISTS ${_name}_TESTS)\n"
+                              "  set_tests_properties(\"\${_t}\" PROPERTIES LABELS \"${_labels}\")\n"
+                              "endforeach()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_lab_file}")
+  endif()
 endforeach()
