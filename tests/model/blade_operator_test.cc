@@ -7,7 +7,9 @@
 
 #include "blade/case_file.h"
 #include "core/constants.h"
+#include "core/error.h"
 #include "fem/linear_operator.h"
+#include "fem/modes.h"
 #include "model/blade_system.h"
 
 namespace rotoraero {
@@ -110,6 +112,33 @@ TEST(BladeOperatorTest, TrapezeStiffnessIsTensionTimesKaSquared) {
     reference += s.mesh.stations()[g].weight * 0.5 * (1.0 - x * x) * ka * ka * p1(g) * p1(g);
   }
   EXPECT_NEAR(added, reference, 1e-12 * reference);
+}
+
+// blade.kA from the case file: with GJ held, the trapeze term raises the torsion
+// frequencies by the Rayleigh quotient of its stiffness to first order,
+// omega^2 - omega0^2 = phi^T dK phi + O(dK^2) for the mass-normalized mode phi.
+TEST(BladeOperatorTest, CaseKeyKaRaisesTorsionByTheTrapezeRayleighQuotient) {
+  const std::string path = std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml";
+  Case c = LoadCase(path);
+  Structure s0 = BuildStructure(c);
+  const std::string gj = "blade.GJ=" + std::to_string(s0.targets.blade.GJ(0.0));
+  Case held = LoadCase(path, {gj});
+  held.blade.targets.torsion1.reset();
+  Case with = LoadCase(path, {"blade.kA=0.02", gj});
+  with.blade.targets.torsion1.reset();
+  EXPECT_EQ(with.blade.kA(0.5), 0.02);
+  EXPECT_THROW(LoadCase(path, {"blade.kA=0.7"}), InputError);
+  ModeSet a = ComputeModes(BuildStructure(held).mesh, {.uncoupled = true});
+  Structure sw = BuildStructure(with);
+  ModeSet b = ComputeModes(sw.mesh, {.uncoupled = true});
+  const Mode t0 = ModesOfType(a, "torsion", 1)[0], t1 = ModesOfType(b, "torsion", 1)[0];
+  const double rayleigh =
+      t0.shape.dot((b.operators.stiffness - a.operators.stiffness) * t0.shape);
+  ASSERT_GT(rayleigh, 0.0);
+  const double shift = t1.omega_sq - t0.omega_sq;
+  // The rest is second order in the change of shape (measured 2.6e-3 of the quotient).
+  EXPECT_NEAR(shift, rayleigh, 0.01 * rayleigh);
+  EXPECT_LT(shift, rayleigh);  // the lowest eigenvalue lies below the Rayleigh quotient
 }
 
 // Static structural and centrifugal loads derive from a potential: the tangent
