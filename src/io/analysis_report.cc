@@ -1,5 +1,6 @@
 #include "io/analysis_report.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 
@@ -45,8 +46,11 @@ nlohmann::json ExponentsJson(const std::vector<IdentifiedMode>& modes) {
     nlohmann::json e = {{"mode", m.label},
                         {"real", m.zeta},
                         {"imag", m.omega},
+                        {"branch_confidence", m.branch_confidence},
                         {"participation", m.participation},
                         {"ambiguous", m.ambiguous}};
+    // A pair locked at j/2 per rev: one mode, two real multipliers (`real` the larger).
+    if (m.locked) e["reals"] = {m.zeta, m.locked_zeta};
     if (!m.note.empty()) e["note"] = m.note;
     a.push_back(e);
   }
@@ -68,7 +72,11 @@ nlohmann::json AnalysisJson(const std::string& case_name, const AnalysisResult& 
                             {"torsion_deg", r.tip.torsion_deg}}}};
   bool stable = !r.modes.empty();
   for (const auto& m : r.modes) stable = stable && m.zeta < 0.0;
-  j["stability"] = {{"stable", stable}, {"exponents", ExponentsJson(r.modes)}};
+  auto number = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+  j["stability"] = {{"stable", stable},
+                    {"exponents", ExponentsJson(r.modes)},
+                    {"trace_check", {{"sum_exponents", number(r.trace.sum_exponents)},
+                                     {"mean_trace", number(r.trace.mean_trace)}}}};
   nlohmann::json h = nlohmann::json::array();
   for (const auto& it : r.response.history) {
     nlohmann::json ex = nlohmann::json::array();
@@ -108,12 +116,22 @@ std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r)
     }
     s += fmt::format("  tip torsion between {:.4f} and {:.4f} deg\n", tmin, tmax);
   }
-  s += "\nFloquet characteristic exponents (per rev; stable if real part < 0)\n";
-  s += fmt::format("  {:<10} {:>12} {:>12}  {:<9} {}\n", "mode", "real", "imag", "", "");
-  for (const auto& m : r.modes)
-    s += fmt::format("  {:<10} {:>12.5f} {:>12.5f}  {:<9} {}\n",
-                     m.label.empty() ? "?" : m.label, m.zeta, m.omega,
-                     m.zeta < 0 ? "stable" : "UNSTABLE", m.ambiguous ? "(ambiguous: " + m.note + ")" : "");
+  s += "\nFloquet characteristic exponents (per rev; stable if real part < 0; branch: share "
+       "of the\ndominant harmonic of the periodic eigenvector, 1 with constant coefficients)\n";
+  s += fmt::format("  {:<10} {:>12} {:>12} {:>7}  {:<9} {}\n", "mode", "real", "imag", "branch",
+                   "", "");
+  for (const auto& m : r.modes) {
+    s += fmt::format("  {:<10} {:>12.5f} {:>12.5f} {:>7.2f}  {:<9} {}\n",
+                     m.label.empty() ? "?" : m.label, m.zeta, m.omega, m.branch_confidence,
+                     m.zeta < 0 ? "stable" : "UNSTABLE",
+                     m.ambiguous ? "(ambiguous: " + m.note + ")" : m.note);
+    if (m.locked)
+      s += fmt::format("  {:<10} {:>12.5f} {:>12.5f} {:>7}  {:<9} second real multiplier\n", "",
+                       m.locked_zeta, m.omega, "", m.locked_zeta < 0 ? "stable" : "UNSTABLE");
+  }
+  if (std::isfinite(r.trace.sum_exponents))
+    s += fmt::format("  trace check: sum of the exponents {:.6f}, mean of tr B {:.6f}\n",
+                     r.trace.sum_exponents, r.trace.mean_trace);
   return s;
 }
 
@@ -122,9 +140,14 @@ void WriteAnalysisCsv(const std::string& dir, const AnalysisResult& r) {
   for (size_t i = 0; i < r.tip.psi_deg.size(); ++i)
     tip.AddRow({r.tip.psi_deg[i], r.tip.flap[i], r.tip.lag[i], r.tip.torsion_deg[i]});
   WriteCsv(std::filesystem::path(dir) / "tip_response.csv", tip);
-  CsvTable ex({"mode", "real", "imag", "participation", "ambiguous"});
-  for (const auto& m : r.modes)
-    ex.AddRow({m.label, m.zeta, m.omega, m.participation, std::int64_t{m.ambiguous ? 1 : 0}});
+  CsvTable ex({"mode", "real", "imag", "branch_confidence", "participation", "ambiguous"});
+  for (const auto& m : r.modes) {
+    ex.AddRow({m.label, m.zeta, m.omega, m.branch_confidence, m.participation,
+               std::int64_t{m.ambiguous ? 1 : 0}});
+    if (m.locked)
+      ex.AddRow({m.label, m.locked_zeta, m.omega, m.branch_confidence, m.participation,
+                 std::int64_t{m.ambiguous ? 1 : 0}});
+  }
   WriteCsv(std::filesystem::path(dir) / "exponents.csv", ex);
 }
 

@@ -1,5 +1,6 @@
 #include "model/blade_system.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
 
@@ -189,6 +190,13 @@ BasisChoice ChooseBasis(const Structure& s, const SolutionOptions& o, double the
     Eigen::MatrixXd phi(nd, n);
     for (int i = 0; i < n; ++i) phi.col(i) = chosen[i].shape;
     b.modes.projection = phi.transpose() * set.operators.mass;
+    b.modes.shapes = phi;
+    // Start of the label continuation: the vacuum structure about the undeflected blade,
+    // y'' = -M^{-1} K y, whose modes include the labelled ones (solve/mode_continuation.h).
+    b.modes.start = Eigen::MatrixXd::Zero(2 * nd, 2 * nd);
+    b.modes.start.topRightCorner(nd, nd).setIdentity();
+    b.modes.start.bottomLeftCorner(nd, nd) =
+        -set.operators.mass.llt().solve(set.operators.stiffness);
   }
   for (const Mode& m : chosen) {
     b.modes.labels.push_back(m.label);

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "fem/modes.h"
 #include "model/rigid_flap.h"
+#include "solve/mode_continuation.h"
 
 namespace rotoraero {
 
@@ -41,98 +42,27 @@ bool TakeTrim(TrimResult trim, double mu, AnalysisResult* r) {
   return true;
 }
 
-// `m` is the second real multiplier of the mode `keeper` (a pair locked at j/2 per rev).
-void JoinLockedPair(const IdentifiedMode& keeper, IdentifiedMode* m) {
-  m->label = keeper.label;
-  m->type = keeper.type;
-  m->reference = keeper.reference;
-  m->participation = m->participations(m->reference);
-  m->omega = keeper.omega;
-  m->ambiguous = true;
-  m->note = "real multiplier pair of " + keeper.label + " (frequency locked at " +
-            fmt::format("{:g}", keeper.omega) + "/rev)";
-}
-
-// Tracking matches eigenvectors one by one, so the two real multipliers of a pair locked
-// at j/2 per rev can take two labels, leaving a complex mode unlabelled. The pair is one
-// mode: it keeps the label whose previous real part is nearest the pair's mean (the
-// trace, 2 zeta, is continuous through the lock), and the complex mode takes the other.
-void ResolveLockedPairs(const std::vector<IdentifiedMode>& previous,
-                        std::vector<IdentifiedMode>* modes) {
-  auto previous_zeta = [&](const std::string& label) {
-    double sum = 0.0;
-    int n = 0;
-    for (const IdentifiedMode& p : previous)
-      if (p.label == label) {
-        sum += p.zeta;
-        ++n;
-      }
-    return n ? sum / n : std::numeric_limits<double>::quiet_NaN();
-  };
-  auto previous_omega = [&](const std::string& label) {
-    for (const IdentifiedMode& p : previous)
-      if (p.label == label) return p.omega;
-    return std::numeric_limits<double>::quiet_NaN();
-  };
-  for (size_t a = 0; a < modes->size(); ++a)
-    for (size_t b = a + 1; b < modes->size(); ++b) {
-      IdentifiedMode& ma = (*modes)[a];
-      IdentifiedMode& mb = (*modes)[b];
-      if (!ma.is_real || !mb.is_real || ma.label.empty() || mb.label.empty() ||
-          ma.label == mb.label || std::abs(ma.omega_principal - mb.omega_principal) > 1e-12)
-        continue;
-      auto free = std::find_if(modes->begin(), modes->end(), [](const IdentifiedMode& m) {
-        return m.label.empty() && !m.is_real;
-      });
-      const double za = previous_zeta(ma.label), zb = previous_zeta(mb.label);
-      if (free == modes->end() || !std::isfinite(za) || !std::isfinite(zb)) continue;
-      const double mean = 0.5 * (ma.zeta + mb.zeta);
-      IdentifiedMode& keeper = std::abs(za - mean) <= std::abs(zb - mean) ? ma : mb;
-      IdentifiedMode& other = &keeper == &ma ? mb : ma;
-      // The complex mode takes the other label, on the branch nearest its previous frequency.
-      IdentifiedMode& c = *free;
-      c.label = other.label;
-      c.type = other.type;
-      c.reference = other.reference;
-      c.participation = c.participations(c.reference);
-      const double target = previous_omega(other.label);
-      double best = c.omega;
-      for (int j = static_cast<int>(std::floor(target)) - 1; j <= std::ceil(target) + 1; ++j)
-        for (double w : {j + c.omega_principal, j - c.omega_principal})
-          if (w >= 0 && std::abs(w - target) < std::abs(best - target)) best = w;
-      c.omega = best;
-      c.ambiguous = true;
-      c.note = "takes '" + other.label + "' from the real pair of '" + keeper.label + "'";
-      JoinLockedPair(keeper, &other);
-    }
-}
-
 }  // namespace
 
-std::vector<IdentifiedMode> LabelModes(const std::vector<FloquetExponent>& exponents,
-                                       const ModeReference& reference,
-                                       const std::vector<IdentifiedMode>* previous) {
-  // Displacement content only: in mass-normalized modal coordinates |a_r|^2 is the
-  // share of kinetic energy at the mode's own frequency; dividing velocities by the
-  // reference frequencies would inflate low-frequency references (docs/theory.md).
-  ModeIdentificationOptions mo;
-  mo.use_velocity = false;
-  std::vector<IdentifiedMode> modes = previous && !previous->empty()
-                                          ? TrackModes(*previous, exponents, reference, mo)
-                                          : IdentifyModes(exponents, reference, mo);
-  if (previous && !previous->empty()) ResolveLockedPairs(*previous, &modes);
-  // A complex pair whose frequency locks onto j/2 per rev splits into two real
-  // multipliers; both belong to the same mode, so the second takes the first's label.
-  for (IdentifiedMode& m : modes) {
-    if (!m.label.empty() || !m.is_real) continue;
-    for (const IdentifiedMode& other : modes)
-      if (&other != &m && other.is_real && !other.label.empty() &&
-          std::abs(other.omega_principal - m.omega_principal) < 1e-12) {
-        JoinLockedPair(other, &m);
-        break;
-      }
-  }
-  return modes;
+std::vector<IdentifiedMode> LabelModes(const QuasilinearizationReport& response,
+                                       const ModeReference& reference) {
+  return LabelByContinuation(response.exponents(), response.linearization, reference);
+}
+
+TraceCheck CheckTrace(const QuasilinearizationReport& response) {
+  TraceCheck t;
+  const int n = static_cast<int>(response.exponents().size());
+  if (n == 0 || response.linearization.dimension() != n * n) return t;
+  t.sum_exponents = 0.0;
+  for (const FloquetExponent& e : response.exponents()) t.sum_exponents += e.zeta;
+  // Liouville: ln det Phi(2 pi) = int_0^2pi tr B dpsi, so sum eta = mean of tr B (per rev);
+  // the mean of the samples is that of the trigonometric interpolant.
+  const Eigen::MatrixXd& samples = response.linearization.sample_matrix();
+  double trace = 0.0;
+  for (int j = 0; j < samples.cols(); ++j)
+    for (int i = 0; i < n; ++i) trace += samples(i * n + i, j);
+  t.mean_trace = trace / samples.cols();
+  return t;
 }
 
 TrimResult TrimCase(const Case& c, const Structure& s, double mu) {
@@ -161,8 +91,10 @@ void AnalyzeElastic(const Case& c, const Structure& s, double mu,
   if (!r.response.converged) r.failure = "quasilinearization: " + r.response.message;
 
   r.reference = system->Modes();
-  if (!r.response.exponents().empty())
-    r.modes = LabelModes(r.response.exponents(), r.reference, options.previous);
+  if (!r.response.exponents().empty()) {
+    r.modes = InPhase(Phase::kSolver, [&] { return LabelModes(r.response, r.reference); });
+    r.trace = CheckTrace(r.response);
+  }
 
   // Tip response.
   const Mesh& mesh = s.mesh;
@@ -200,8 +132,10 @@ void AnalyzeRigid(const Case& c, double mu, AnalysisResult* out) {
   });
   if (!r.response.converged) r.failure = "quasilinearization: " + r.response.message;
   r.reference = system.Modes();
-  if (!r.response.exponents().empty())
-    r.modes = IdentifyModes(r.response.exponents(), r.reference);
+  if (!r.response.exponents().empty()) {
+    r.modes = LabelModes(r.response, r.reference);
+    r.trace = CheckTrace(r.response);
+  }
   if (!r.response.response.empty()) {
     for (int i = 0; i < 73; ++i) {
       double psi = 2 * kPi * i / 72;

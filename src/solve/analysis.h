@@ -3,6 +3,7 @@
 // stability with labelled exponents (Celi & Friedmann 1988, the whole procedure).
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,6 +24,13 @@ struct TipResponse {
   std::vector<double> flap, lag, torsion_deg;  // w/R, v/R, phi (degrees) at the tip
 };
 
+// The trace identity (Liouville): the sum of all n characteristic exponents equals the
+// azimuthal mean of tr B of the linearization they come from (both per rev).
+struct TraceCheck {
+  double sum_exponents = std::numeric_limits<double>::quiet_NaN();
+  double mean_trace = std::numeric_limits<double>::quiet_NaN();
+};
+
 struct AnalysisResult {
   double mu = 0.0;
   TrimResult trim;
@@ -31,6 +39,7 @@ struct AnalysisResult {
   ModeReference reference;        // what the exponents are labelled against
   QuasilinearizationReport response;
   std::vector<IdentifiedMode> modes;  // labelled exponents of the converged linearization
+  TraceCheck trace;
   TipResponse tip;
   PhaseTimes times;  // exclusive CPU time by phase of this analysis (Celi & Friedmann Fig. 2)
   bool ok() const { return trim.converged && response.converged; }
@@ -39,8 +48,6 @@ struct AnalysisResult {
 
 struct AnalysisOptions {
   int tip_points = 73;  // azimuths of the tip response, 0 to 360 deg inclusive
-  // Sweep tracking: label the exponents by matching the previous point's modes.
-  const std::vector<IdentifiedMode>* previous = nullptr;
 };
 
 // Structure of a case (targets resolved, mesh built): shareable between points.
@@ -48,13 +55,14 @@ struct AnalysisOptions {
 AnalysisResult Analyze(const Case& c, const Structure& s, double mu,
                        const AnalysisOptions& options = {});
 
-// Labels the exponents of a converged linearization: from `reference` alone, or by
-// tracking `previous` (a neighbouring point of a sweep) when given and not empty. The
-// two real multipliers of a mode whose frequency locks onto j/2 per rev both take its
-// label.
-std::vector<IdentifiedMode> LabelModes(const std::vector<FloquetExponent>& exponents,
-                                       const ModeReference& reference,
-                                       const std::vector<IdentifiedMode>* previous = nullptr);
+// Labels the exponents of the last linearization of `response` and puts their
+// frequencies on their branches, by continuation from the clean modes of `reference`
+// (solve/mode_continuation.h): the same at a point of a sweep as alone.
+std::vector<IdentifiedMode> LabelModes(const QuasilinearizationReport& response,
+                                       const ModeReference& reference);
+
+// The trace identity of the last linearization of `response` (NaN if there is none).
+TraceCheck CheckTrace(const QuasilinearizationReport& response);
 
 // The trim alone.
 TrimResult TrimCase(const Case& c, const Structure& s, double mu);

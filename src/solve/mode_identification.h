@@ -58,8 +58,17 @@ struct IdentifiedMode {
   double participation = 0.0;      // p of the assigned reference (0 if none)
   Eigen::VectorXd participations;  // p_r for every reference mode, sum 1
   double mac = 1.0;                // tracking: MAC with the previous point's mode
+  // Label continuation (solve/mode_continuation.h): the share of the periodic
+  // eigenvector's energy in the harmonic that gives `omega` (1 for constant coefficients),
+  // the frequency the continuation from the mean system ends on, and for a pair locked
+  // at j/2 per rev (two real multipliers, one mode) the real part of the second member
+  // (`zeta` is the larger).
+  double branch_confidence = 0.0;
+  double continued_omega = 0.0;
+  bool locked = false;
+  double locked_zeta = 0.0;
   bool ambiguous = false;
-  std::string note;              // why ambiguous
+  std::string note;              // why ambiguous (or, unflagged, a remark)
   Eigen::VectorXcd eigenvector;  // of the reported exponent (Im Lambda >= 0)
 };
 

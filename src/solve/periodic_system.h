@@ -21,6 +21,15 @@ struct ModeReference {
   std::vector<std::string> types;   // "flap", "lag", "torsion"
   std::vector<double> frequencies;  // rotating natural frequency, per rev
   Eigen::MatrixXd projection;
+  // Where the label continuation starts (solve/mode_continuation.h): an n x n system
+  // matrix whose eigenvectors are the clean labelled modes (the vacuum structure about
+  // the undeflected blade). Empty: built from `frequencies` when the projection is
+  // square and invertible (modal coordinates).
+  Eigen::MatrixXd start;
+  // Shapes of the reference modes in the displacement components (m x rows), y ~ shapes a:
+  // the share |shapes P y|^2 / |y|^2 tells whether y lies in the labelled subspace. Empty:
+  // the projection is square and every y does.
+  Eigen::MatrixXd shapes;
 };
 
 class PeriodicSystem {

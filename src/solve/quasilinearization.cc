@@ -78,6 +78,20 @@ class Linearization {
 
   long evaluations() const { return evaluations_; }
 
+  // B at equally spaced azimuths: the table, or `samples` direct evaluations.
+  PeriodicInterpolant Table(int samples) {
+    if (!table_.empty()) return PeriodicInterpolant(table_.sample_matrix().topRows(n_ * n_));
+    Eigen::MatrixXd table(n_ * n_, samples);
+    Eigen::MatrixXd B(n_, n_);
+    Eigen::VectorXd f(n_);
+    const auto psi = PeriodicInterpolant::Azimuths(samples);
+    for (int j = 0; j < samples; ++j) {
+      Direct(psi[j], &B, &f);
+      table.col(j) = Eigen::Map<const Eigen::VectorXd>(B.data(), n_ * n_);
+    }
+    return PeriodicInterpolant(table);
+  }
+
  private:
   // Eqs. (7)-(8): B = [I - dF/dq']^{-1} dF/dq, f = [I - dF/dq']^{-1}
   // (F - dF/dq q^k - dF/dq' q^k').
@@ -234,6 +248,7 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
     }
     report.floquet = std::move(floquet);
     report.response = std::move(response);
+    report.linearization = linear.Table(QuasilinearizationReport::kLinearizationSamples);
     current = report.response;
     finish("");
     if (it.response_change < options.tolerance && it.exponent_change < options.tolerance) {

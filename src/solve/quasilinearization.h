@@ -70,6 +70,11 @@ class QuasilinearizationReport {
   FloquetResult floquet;
   // q^{k+1}(psi) over [0, 2 pi], trigonometric interpolation of equally spaced samples.
   PeriodicInterpolant response;
+  // B^k(psi) of that last linearization, its n^2 entries column-major: the table the
+  // integrators used (samples > 0) or, with samples = 0, the Jacobians evaluated at
+  // kLinearizationSamples azimuths. For the mode identification and the trace check.
+  PeriodicInterpolant linearization;
+  static constexpr int kLinearizationSamples = 64;
 
   // The periodic solution and its derivative at any psi (taken mod 2 pi).
   Eigen::VectorXd q(double psi) const;

@@ -8,6 +8,8 @@
 #include <optional>
 #include <thread>
 
+#include <fmt/format.h>
+
 #include "core/error.h"
 #include "fem/structure.h"
 
@@ -17,6 +19,35 @@ namespace {
 
 double Since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The labels come from each point's own continuation (solve/mode_continuation.h), so a
+// sweep and `analyze` agree. Tracking along mu is the cross-check: a labelled mode whose
+// eigenvector matches (MAC >= 0.9, conjugates included) a mode of the previous point
+// carrying another label, clearly better (by 0.2) than the mode carrying its own label,
+// is flagged with both names.
+void CrossCheckLabels(const AnalysisResult& previous, AnalysisResult* r) {
+  for (IdentifiedMode& m : r->modes) {
+    if (m.label.empty()) continue;
+    double best = 0.0, own = 0.0;
+    const IdentifiedMode* match = nullptr;
+    for (const IdentifiedMode& p : previous.modes) {
+      const double mac = std::max(Mac(p.eigenvector, m.eigenvector),
+                                  Mac(p.eigenvector, m.eigenvector.conjugate()));
+      if (p.label == m.label) own = std::max(own, mac);
+      if (mac > best) {
+        best = mac;
+        match = &p;
+      }
+    }
+    if (!match || match->label == m.label || match->label.empty() || best < 0.9 ||
+        best < own + 0.2)
+      continue;
+    m.ambiguous = true;
+    m.note += (m.note.empty() ? "" : "; ") +
+              fmt::format("tracking from mu = {:g} would call it '{}' (MAC {:.2f}, '{}' {:.2f})",
+                          previous.mu, match->label, best, m.label, own);
+  }
 }
 
 }  // namespace
@@ -94,12 +125,12 @@ SweepResult RunSweep(const std::function<Case(const std::vector<std::string>&)>&
 
   if (options.track) {
     for (int l = 0; l < lines; ++l) {
-      const std::vector<IdentifiedMode>* previous = nullptr;
+      const AnalysisResult* previous = nullptr;
       for (int i = l * per_line; i < std::min(n, (l + 1) * per_line); ++i) {
         AnalysisResult& r = out.points[i].result;
-        if (r.response.exponents().empty()) continue;
-        if (previous) r.modes = LabelModes(r.response.exponents(), r.reference, previous);
-        if (r.ok()) previous = &r.modes;
+        if (!r.ok()) continue;
+        if (previous) CrossCheckLabels(*previous, &r);
+        previous = &r;
       }
     }
   }

@@ -1,8 +1,8 @@
 // Parameter sweeps: every point of a SweepSpec analysed (trim, response, Floquet) in
-// parallel, with the mode labels carried along each line of constant parameters so a
-// curve against mu is one mode. Results do not depend on the number of threads: each
-// point is computed alone, from the rigid blade, and the labels are tracked afterwards
-// in mu order.
+// parallel. Each point is computed and labelled alone (labels by continuation from the
+// clean modes, solve/mode_continuation.h), so a point of a sweep gets the labels
+// `analyze` gives it and results do not depend on the number of threads; MAC tracking
+// along mu, afterwards in mu order, only cross-checks the labels.
 #pragma once
 
 #include <functional>
@@ -24,8 +24,8 @@ struct SweepPointResult {
 
 struct SweepOptions {
   int jobs = 0;  // threads; 0: all cores (std::thread::hardware_concurrency)
-  // Label each point's exponents by MAC tracking from the previous converged point of
-  // its line (mu ascending); false: every point labelled alone from its reference modes.
+  // Cross-check each point's labels by MAC tracking from the previous converged point of
+  // its line (mu ascending): a disagreement is flagged (ambiguous, with a note).
   bool track = true;
   int tip_points = 73;
   // Called once, with the number of points, after every case loaded and before any work.

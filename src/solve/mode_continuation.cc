@@ -1,0 +1,431 @@
+#include "solve/mode_continuation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <tuple>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <fmt/format.h>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "core/constants.h"
+
+namespace rotoraero {
+
+namespace {
+
+using Complex = std::complex<double>;
+
+constexpr double kMacWeight = 0.1;  // eigenvector term of the matching cost
+
+// One eigenvalue followed along the homotopy.
+struct Track {
+  Complex eta;       // exponent with its branch (per rev), continuous along the path
+  Complex value;     // current eigenvalue: eta in step 2, the multiplier in step 3
+  Eigen::VectorXcd vector;
+  int label = -1;    // reference index, -1: unlabelled
+  std::string close; // a close approach to a track of another label, if any
+};
+
+struct Eigen_ {
+  Eigen::VectorXcd values;
+  Eigen::MatrixXcd vectors;
+};
+
+Eigen_ Decompose(const Eigen::MatrixXd& A) {
+  Eigen::EigenSolver<Eigen::MatrixXd> solver(A, true);
+  Eigen_ e{solver.eigenvalues(), solver.eigenvectors()};
+  for (int j = 0; j < e.vectors.cols(); ++j) e.vectors.col(j).normalize();
+  return e;
+}
+
+// Distance of two eigenvalues: plain (step 2) or of their logarithms (multipliers).
+double Distance(Complex a, Complex b, bool multiplier) {
+  if (!multiplier) return std::abs(a - b);
+  if (a == 0.0 || b == 0.0) return std::numeric_limits<double>::infinity();
+  return std::abs(std::log(b / a)) / (2.0 * kPi);
+}
+
+// Greedy matching of tracks (rows) to new eigenvalues (columns) by cost; `ratio` is the
+// largest cost / nearest rival cost over the matches, the rivals being the tracks and
+// columns of another label (a conjugate or locked partner is no rival).
+struct Matching {
+  std::vector<int> column;  // of each track
+  double ratio = 0.0;
+  int worst = -1, rival = -1;  // tracks of the worst ratio
+};
+
+Matching Match(const std::vector<Track>& tracks, const Eigen_& next, bool multiplier) {
+  const int n = static_cast<int>(tracks.size());
+  Eigen::MatrixXd cost(n, n);
+  std::vector<std::tuple<double, int, int>> pairs;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      cost(i, j) = Distance(tracks[i].value, next.values[j], multiplier) +
+                   kMacWeight * (1.0 - Mac(tracks[i].vector, next.vectors.col(j)));
+      pairs.emplace_back(cost(i, j), i, j);
+    }
+  std::sort(pairs.begin(), pairs.end());
+  Matching m;
+  m.column.assign(n, -1);
+  std::vector<bool> taken(n, false);
+  for (const auto& [c, i, j] : pairs) {
+    if (m.column[i] >= 0 || taken[j]) continue;
+    m.column[i] = j;
+    taken[j] = true;
+  }
+  std::vector<int> owner(n);
+  for (int i = 0; i < n; ++i) owner[m.column[i]] = i;
+  for (int i = 0; i < n; ++i) {
+    const int j = m.column[i];
+    for (int k = 0; k < n; ++k) {
+      if (k == j || tracks[owner[k]].label == tracks[i].label) continue;
+      // Track i could take column k, or track owner[k] could take column j.
+      for (const auto& [rival, c] : {std::pair{owner[k], cost(i, k)},
+                                     std::pair{owner[k], cost(owner[k], j)}}) {
+        const double r = c > 0.0 ? cost(i, j) / c : std::numeric_limits<double>::infinity();
+        if (r > m.ratio) {
+          m.ratio = r;
+          m.worst = i;
+          m.rival = rival;
+        }
+      }
+    }
+  }
+  return m;
+}
+
+// Follows the eigenvalues of matrix(t), t: 0 -> 1, from `tracks` (those of matrix(0)).
+template <class MatrixAt>
+void Continue(const MatrixAt& matrix, bool multiplier, const char* path,
+              const ModeReference& reference, const ContinuationOptions& o,
+              std::vector<Track>* tracks) {
+  double t = 0.0, dt = o.initial_step;
+  while (t < 1.0) {
+    const double t1 = std::min(1.0, t + dt);
+    const Eigen_ next = Decompose(matrix(t1));
+    const Matching m = Match(*tracks, next, multiplier);
+    if (m.ratio > o.separation && dt > o.min_step) {
+      dt *= 0.5;
+      continue;
+    }
+    if (m.ratio > o.separation && m.worst >= 0) {
+      Track& a = (*tracks)[m.worst];
+      Track& b = (*tracks)[m.rival];
+      auto name = [&](int l) { return l >= 0 ? "'" + reference.labels[l] + "'" : "an unlabelled exponent"; };
+      const std::string where = fmt::format("{} at {:.3f}", path, t1);
+      if (a.close.empty()) a.close = fmt::format("passes close to {} ({})", name(b.label), where);
+      if (b.close.empty()) b.close = fmt::format("passes close to {} ({})", name(a.label), where);
+    }
+    for (size_t i = 0; i < tracks->size(); ++i) {
+      Track& tr = (*tracks)[i];
+      const Complex v = next.values[m.column[i]];
+      tr.eta = multiplier ? tr.eta + std::log(v / tr.value) / (2.0 * kPi) : v;
+      tr.value = v;
+      tr.vector = next.vectors.col(m.column[i]);
+    }
+    t = t1;
+    if (m.ratio < 0.25 * o.separation) dt = std::min(2.0 * dt, o.initial_step);
+  }
+}
+
+// The labelled tracks of A0: labels by participation x subspace share (greedy: the
+// start modes are clean, participations near 0 or 1), conjugates share them.
+std::vector<Track> StartTracks(const Eigen::MatrixXd& A0, const ModeReference& reference,
+                               const ContinuationOptions& o) {
+  const Eigen_ e = Decompose(A0);
+  const int n = static_cast<int>(e.values.size());
+  const int m = static_cast<int>(reference.projection.cols());
+  const int refs = static_cast<int>(reference.labels.size());
+  std::vector<Track> tracks(n);
+  ModeIdentificationOptions mo;
+  mo.use_velocity = false;
+  std::vector<std::tuple<double, int, int>> pairs;  // (-score, track, reference)
+  for (int i = 0; i < n; ++i) {
+    tracks[i] = {e.values[i], e.values[i], e.vectors.col(i), -1, ""};
+    if (e.values[i].imag() < 0.0) continue;
+    const Eigen::VectorXcd y = e.vectors.col(i).head(m);
+    double share = 1.0;
+    if (reference.shapes.size() > 0 && y.squaredNorm() > 0.0) {
+      const Eigen::VectorXcd a = reference.projection.cast<Complex>() * y;
+      share = std::min(1.0, (reference.shapes.cast<Complex>() * a).squaredNorm() / y.squaredNorm());
+    }
+    const Eigen::VectorXd p = Participations(e.vectors.col(i), reference, mo);
+    for (int r = 0; r < refs && p.size() == refs; ++r)
+      if (p[r] * share >= o.label_threshold) pairs.emplace_back(-p[r] * share, i, r);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<bool> used(refs, false);
+  for (const auto& [s, i, r] : pairs) {
+    if (tracks[i].label >= 0 || used[r]) continue;
+    tracks[i].label = r;
+    used[r] = true;
+  }
+  for (int i = 0; i < n; ++i) {  // the conjugate takes its partner's label
+    if (e.values[i].imag() >= 0.0) continue;
+    int best = -1;
+    for (int j = 0; j < n; ++j)
+      if (e.values[j].imag() >= 0.0 &&
+          (best < 0 || std::abs(e.values[j] - std::conj(e.values[i])) <
+                           std::abs(e.values[best] - std::conj(e.values[i]))))
+        best = j;
+    if (best >= 0) tracks[i].label = tracks[best].label;
+  }
+  return tracks;
+}
+
+// Step 3's propagators: fourth-order Magnus on K intervals with two Gauss points each,
+//   Omega = h/2 (A1 + A2) + sqrt(3)/12 h^2 [A2, A1]   (Blanes et al., Phys. Rep. 470, 2009),
+// for B0 + s (B(psi) - B0).
+class Monodromy {
+ public:
+  Monodromy(const PeriodicInterpolant& B, const Eigen::MatrixXd& B0, int n)
+      : n_(n), k_(B.samples()), h_(2.0 * kPi / k_), B0_(B0) {
+    Eigen::VectorXd entries;
+    const double c = std::sqrt(3.0) / 6.0;
+    for (int k = 0; k < k_; ++k)
+      for (double offset : {0.5 - c, 0.5 + c}) {
+        B.Evaluate((k + offset) * h_, &entries, nullptr);
+        d_.push_back(Eigen::Map<const Eigen::MatrixXd>(entries.data(), n_, n_) - B0_);
+      }
+  }
+  int intervals() const { return k_; }
+  // exp(Omega_k) at s, k = 0..K-1.
+  std::vector<Eigen::MatrixXd> Propagators(double s) const {
+    std::vector<Eigen::MatrixXd> e(k_);
+    for (int k = 0; k < k_; ++k) {
+      const Eigen::MatrixXd a1 = B0_ + s * d_[2 * k], a2 = B0_ + s * d_[2 * k + 1];
+      const Eigen::MatrixXd omega =
+          0.5 * h_ * (a1 + a2) + std::sqrt(3.0) / 12.0 * h_ * h_ * (a2 * a1 - a1 * a2);
+      e[k] = omega.exp();
+    }
+    return e;
+  }
+  Eigen::MatrixXd operator()(double s) const {
+    Eigen::MatrixXd phi = Eigen::MatrixXd::Identity(n_, n_);
+    for (const Eigen::MatrixXd& e : Propagators(s)) phi = e * phi;
+    return phi;
+  }
+
+ private:
+  int n_, k_;
+  double h_;
+  Eigen::MatrixXd B0_;
+  std::vector<Eigen::MatrixXd> d_;
+};
+
+}  // namespace
+
+Eigen::MatrixXd ContinuationStart(const ModeReference& reference, int n) {
+  if (reference.start.rows() == n && reference.start.cols() == n) return reference.start;
+  const int refs = static_cast<int>(reference.labels.size());
+  const int m = static_cast<int>(reference.projection.cols());
+  if (refs == 0 || refs != m || n != 2 * m || reference.projection.rows() != m) return {};
+  // Modal coordinates, a = P y: undamped oscillators a'' = -w_r^2 a_r.
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(reference.projection);
+  if (!lu.isInvertible()) return {};
+  Eigen::VectorXd w2(m);
+  for (int r = 0; r < m; ++r) w2[r] = reference.frequencies[r] * reference.frequencies[r];
+  Eigen::MatrixXd A0 = Eigen::MatrixXd::Zero(n, n);
+  A0.topRightCorner(m, m).setIdentity();
+  A0.bottomLeftCorner(m, m) = -lu.solve(w2.asDiagonal() * reference.projection);
+  return A0;
+}
+
+Eigen::VectorXd HarmonicEnergy(const Eigen::MatrixXcd& p, double omega_principal, bool is_real) {
+  const int K = static_cast<int>(p.cols());
+  const int lo = -K / 2 + 1;
+  Eigen::VectorXd energy = Eigen::VectorXd::Zero(K);
+  for (int idx = 0; idx < K; ++idx) {
+    const int k = lo + idx;
+    Eigen::VectorXcd c = Eigen::VectorXcd::Zero(p.rows());
+    for (int j = 0; j < K; ++j) c += std::polar(1.0 / K, -2.0 * kPi * k * j / K) * p.col(j);
+    energy[idx] = c.squaredNorm();
+  }
+  if (is_real) {
+    const int mirror_shift = static_cast<int>(std::lround(2.0 * omega_principal));
+    Eigen::VectorXd merged = Eigen::VectorXd::Zero(K);
+    for (int idx = 0; idx < K; ++idx) {
+      const int k = lo + idx;
+      const int km = -k - mirror_shift;
+      // One entry per frequency |omega + k|: the one with omega + k >= 0.
+      if (omega_principal + k < 0.0) continue;
+      merged[idx] = energy[idx];
+      const int im = km - lo;
+      if (km != k && im >= 0 && im < K) merged[idx] += energy[im];
+    }
+    energy = merged;
+  }
+  const double total = energy.sum();
+  if (total > 0.0) energy /= total;
+  return energy;
+}
+
+std::vector<IdentifiedMode> LabelByContinuation(const std::vector<FloquetExponent>& exponents,
+                                                const PeriodicInterpolant& linearization,
+                                                const ModeReference& reference,
+                                                const ContinuationOptions& o) {
+  const int n = static_cast<int>(exponents.size());
+  const int m = static_cast<int>(reference.projection.cols());
+  const Eigen::MatrixXd A0 = ContinuationStart(reference, n);
+  if (A0.size() == 0 || linearization.empty() || linearization.dimension() != n * n) {
+    ModeIdentificationOptions mo;
+    mo.use_velocity = false;
+    std::vector<IdentifiedMode> modes = IdentifyModes(exponents, reference, mo);
+    for (IdentifiedMode& mode : modes)
+      if (mode.note.empty()) mode.note = "no start for the continuation: labelled by participation";
+    return modes;
+  }
+
+  // Step 2: A0 -> B0, the azimuthal mean (the mean of the samples is that of the
+  // trigonometric interpolant).
+  const Eigen::VectorXd mean = linearization.sample_matrix().rowwise().mean();
+  const Eigen::MatrixXd B0 = Eigen::Map<const Eigen::MatrixXd>(mean.data(), n, n);
+  std::vector<Track> tracks = StartTracks(A0, reference, o);
+  Continue([&](double t) -> Eigen::MatrixXd { return A0 + t * (B0 - A0); }, false,
+           "vacuum to mean system, t", reference, o, &tracks);
+
+  double variation = 0.0;
+  for (int j = 0; j < linearization.samples(); ++j)
+    variation = std::max(variation, (linearization.Sample(j) - mean).lpNorm<Eigen::Infinity>());
+  const bool constant =
+      variation <= o.constant_tolerance * std::max(1.0, mean.lpNorm<Eigen::Infinity>());
+
+  // Step 3: B0 -> B(psi), multipliers of the Magnus monodromy.
+  for (Track& t : tracks) t.value = std::exp(2.0 * kPi * t.eta);
+  std::vector<Eigen::MatrixXd> propagators;
+  if (!constant) {
+    const Monodromy monodromy(linearization, B0, n);
+    Continue(monodromy, true, "mean to periodic system, s", reference, o, &tracks);
+    propagators = monodromy.Propagators(1.0);
+  }
+
+  // Match the tracks with the given (accurate) exponents.
+  Eigen_ given;
+  given.values.resize(n);
+  given.vectors.resize(n, n);
+  for (int j = 0; j < n; ++j) {
+    given.values[j] = exponents[j].multiplier;
+    given.vectors.col(j) = exponents[j].eigenvector;
+  }
+  const Matching match = Match(tracks, given, true);
+  std::vector<int> track_of(n, -1);
+  for (int i = 0; i < n; ++i) track_of[match.column[i]] = i;
+
+  ModeIdentificationOptions mo;
+  mo.use_velocity = false;
+  std::vector<IdentifiedMode> modes;
+  for (int j = 0; j < n; ++j) {
+    const FloquetExponent& e = exponents[j];
+    if (e.multiplier.imag() < 0.0) continue;
+    const Track& tr = tracks[track_of[j]];
+    IdentifiedMode mode;
+    mode.exponent = j;
+    mode.zeta = e.zeta;
+    mode.is_real = e.is_real();
+    mode.omega_principal = std::abs(e.omega);
+    mode.eigenvector = e.eigenvector;
+    mode.participations = Participations(e.eigenvector, reference, mo);
+    if (mode.participations.size() > 0 && mode.participations.sum() > 0.0)
+      mode.participations.maxCoeff(&mode.dominant);
+    mode.continued_omega = std::abs(tr.eta.imag());
+    if (tr.label >= 0) {
+      mode.reference = tr.label;
+      mode.label = reference.labels[tr.label];
+      mode.type = reference.types.empty() ? "" : reference.types[tr.label];
+      mode.participation = mode.participations.size() ? mode.participations[tr.label] : 0.0;
+    } else {
+      mode.note = "not one of the labelled modes at the start of the continuation";
+    }
+    if (constant) {
+      // Constant coefficients: the eigenvalue of B itself.
+      mode.omega = mode.continued_omega;
+      mode.branch_confidence = 1.0;
+    } else {
+      // p(psi_k) = exp(-eta psi_k) Phi(psi_k) v in reference-mode coordinates, weighted
+      // so that |.|^2 is the mechanical energy: w_r a_r and a'_r (a = P y, a' = P y').
+      const int K = static_cast<int>(propagators.size());
+      const int refs = static_cast<int>(reference.projection.rows());
+      const Complex eta(e.zeta, mode.omega_principal);
+      Eigen::VectorXd w(refs);
+      for (int r = 0; r < refs; ++r) w[r] = std::max(reference.frequencies[r], 0.1);
+      const Eigen::MatrixXcd P = reference.projection.cast<Complex>();
+      Eigen::MatrixXcd p(2 * refs, K);
+      Eigen::VectorXcd x = e.eigenvector;
+      for (int k = 0; k < K; ++k) {
+        const Complex decay = std::exp(-eta * (2.0 * kPi * k / K));
+        p.col(k).head(refs) = decay * w.cast<Complex>().cwiseProduct(P * x.head(m));
+        p.col(k).tail(refs) = decay * (P * x.segment(m, m));
+        x = propagators[k] * x;
+      }
+      const Eigen::VectorXd energy = HarmonicEnergy(p, mode.omega_principal, mode.is_real);
+      int best = 0;
+      mode.branch_confidence = energy.maxCoeff(&best);
+      // Harmonics are known modulo K (sampling): the alias nearest the continued branch.
+      const double continued = tr.eta.imag() - mode.omega_principal;  // an integer
+      int k = best - K / 2 + 1;
+      k += K * static_cast<int>(std::lround((continued - k) / K));
+      mode.omega = std::abs(mode.omega_principal + k);
+      mode.branch = std::abs(k);
+      mode.direction = mode.omega_principal + k >= 0.0 ? 1 : -1;
+      if (mode.branch_confidence < o.min_confidence) {
+        Eigen::VectorXd rest = energy;
+        rest[best] = 0.0;
+        int second = 0;
+        rest.maxCoeff(&second);
+        mode.ambiguous = true;
+        mode.note = fmt::format("no dominant harmonic: {:.0f} % at {:.3f}/rev, {:.0f} % at {:.3f}/rev",
+                                100 * energy[best], mode.omega, 100 * energy[second],
+                                std::abs(mode.omega_principal + second - K / 2 + 1));
+      } else if (std::abs(mode.omega - mode.continued_omega) > 0.25) {
+        mode.note = fmt::format(
+            "harmonic content ({:.0f} %) puts it at {:.3f}/rev, the continuation from the "
+            "mean system at {:.3f}/rev",
+            100 * mode.branch_confidence, mode.omega, mode.continued_omega);
+      }
+    }
+    if (!tr.close.empty()) {
+      mode.ambiguous = true;
+      mode.note += (mode.note.empty() ? "" : "; ") + std::string("label continuation ") + tr.close +
+                   ": the labels may be swapped";
+    }
+    if (match.ratio > o.separation && (match.worst == track_of[j] || match.rival == track_of[j])) {
+      mode.ambiguous = true;
+      mode.note += (mode.note.empty() ? "" : "; ") +
+                   fmt::format("continued multiplier matches the computed ones only loosely (ratio {:.2f})",
+                               match.ratio);
+    }
+    modes.push_back(std::move(mode));
+  }
+
+  // A locked pair: two real multipliers with one label are one entry.
+  std::vector<IdentifiedMode> merged;
+  for (IdentifiedMode& mode : modes) {
+    auto same = std::find_if(merged.begin(), merged.end(), [&](const IdentifiedMode& k) {
+      return k.is_real && mode.is_real && k.reference >= 0 && k.reference == mode.reference &&
+             !k.locked;
+    });
+    if (same == merged.end()) {
+      merged.push_back(std::move(mode));
+      continue;
+    }
+    IdentifiedMode& keep = *same;
+    if (mode.zeta > keep.zeta) std::swap(keep, mode);
+    keep.locked = true;
+    keep.locked_zeta = mode.zeta;
+    if (mode.branch_confidence > keep.branch_confidence) {
+      keep.omega = mode.omega;
+      keep.branch = mode.branch;
+      keep.branch_confidence = mode.branch_confidence;
+    }
+    const std::string lock = fmt::format("real multiplier pair, frequency locked at {:g}/rev",
+                                         keep.omega);
+    keep.note = keep.note.empty() ? lock : lock + "; " + keep.note;
+  }
+  return merged;
+}
+
+}  // namespace rotoraero
