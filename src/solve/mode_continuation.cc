@@ -416,11 +416,6 @@ std::vector<IdentifiedMode> LabelByContinuation(const std::vector<FloquetExponen
     if (mode.zeta > keep.zeta) std::swap(keep, mode);
     keep.locked = true;
     keep.locked_zeta = mode.zeta;
-    if (mode.branch_confidence > keep.branch_confidence) {
-      keep.omega = mode.omega;
-      keep.branch = mode.branch;
-      keep.branch_confidence = mode.branch_confidence;
-    }
     const std::string lock = fmt::format("real multiplier pair, frequency locked at {:g}/rev",
                                          keep.omega);
     keep.note = keep.note.empty() ? lock : lock + "; " + keep.note;

@@ -248,10 +248,15 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
     }
     report.floquet = std::move(floquet);
     report.response = std::move(response);
-    report.linearization = linear.Table(QuasilinearizationReport::kLinearizationSamples);
     current = report.response;
+    const bool converged =
+        it.response_change < options.tolerance && it.exponent_change < options.tolerance;
+    // The B the last Floquet analysis saw (samples = 0: kLinearizationSamples more model
+    // evaluations, counted in this iteration).
+    if (converged || k + 1 == options.max_iterations)
+      report.linearization = linear.Table(QuasilinearizationReport::kLinearizationSamples);
     finish("");
-    if (it.response_change < options.tolerance && it.exponent_change < options.tolerance) {
+    if (converged) {
       report.converged = true;
       report.message = fmt::format(
           "converged in {} iterations: response change {:.3g}, exponent change {:.3g} "

@@ -46,13 +46,18 @@ TEST_P(QuasilinearizationMethodsTest, ConvergesToTheManufacturedSolution) {
   EXPECT_NEAR(r.qdot(1.0)[0], system.Exact(1.0)[1], 1e-5);
   // Every iteration is reported, with its costs.
   ASSERT_EQ(r.history.size(), static_cast<std::size_t>(r.iterations()));
+  // One Evaluate per RHS, and after the last iteration the linearization at
+  // kLinearizationSamples azimuths for the mode identification and trace check.
+  const long table = QuasilinearizationReport::kLinearizationSamples;
   for (const auto& it : r.history) {
     EXPECT_GT(it.function_evaluations, 0);
-    EXPECT_EQ(it.function_evaluations, it.model_evaluations);  // one Evaluate per RHS
+    const bool last = it.iteration + 1 == r.iterations();
+    EXPECT_EQ(it.function_evaluations + (last ? table : 0), it.model_evaluations);
     EXPECT_GE(it.seconds, 0.0);
     EXPECT_EQ(it.exponents.size(), 2u);
   }
-  EXPECT_EQ(r.function_evaluations(), r.model_evaluations());
+  EXPECT_EQ(r.function_evaluations() + table, r.model_evaluations());
+  EXPECT_EQ(r.linearization.dimension(), 4);
   EXPECT_TRUE(std::isinf(r.history[0].exponent_change));
 }
 
