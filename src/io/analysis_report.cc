@@ -140,12 +140,12 @@ void WriteAnalysisCsv(const std::string& dir, const AnalysisResult& r) {
   for (size_t i = 0; i < r.tip.psi_deg.size(); ++i)
     tip.AddRow({r.tip.psi_deg[i], r.tip.flap[i], r.tip.lag[i], r.tip.torsion_deg[i]});
   WriteCsv(std::filesystem::path(dir) / "tip_response.csv", tip);
-  CsvTable ex({"mode", "real", "imag", "branch_confidence", "participation", "ambiguous"});
+  // One row per exponent: a locked pair gives two rows with its label.
+  CsvTable ex({"mode", "real", "imag", "participation", "ambiguous"});
   for (const auto& m : r.modes) {
-    ex.AddRow({m.label, m.zeta, m.omega, m.branch_confidence, m.participation,
-               std::int64_t{m.ambiguous ? 1 : 0}});
+    ex.AddRow({m.label, m.zeta, m.omega, m.participation, std::int64_t{m.ambiguous ? 1 : 0}});
     if (m.locked)
-      ex.AddRow({m.label, m.locked_zeta, m.omega, m.branch_confidence, m.participation,
+      ex.AddRow({m.label, m.locked_zeta, m.omega, m.participation,
                  std::int64_t{m.ambiguous ? 1 : 0}});
   }
   WriteCsv(std::filesystem::path(dir) / "exponents.csv", ex);

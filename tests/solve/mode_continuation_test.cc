@@ -15,6 +15,7 @@
 
 #include "blade/case_file.h"
 #include "core/constants.h"
+#include "io/analysis_report.h"
 #include "model/blade_system.h"
 #include "model/textbook.h"
 #include "solve/analysis.h"
@@ -275,6 +276,21 @@ TEST(ModeContinuationTest, TableOnePointBranchesAndLabels) {
   EXPECT_TRUE(lag1->locked);
   EXPECT_DOUBLE_EQ(lag1->omega, 1.5);
   EXPECT_EQ(r.modes.size(), 6u);
+  // The JSON: one entry per mode with its branch confidence, the locked pair's two real
+  // parts under one label, and the trace check.
+  const nlohmann::json j = AnalysisJson("stiff-inplane", r);
+  const auto& ex = j["stability"]["exponents"];
+  ASSERT_EQ(ex.size(), 6u);
+  for (const auto& e : ex) {
+    EXPECT_TRUE(e.contains("branch_confidence"));
+    if (e["mode"] == "lag1") {
+      ASSERT_TRUE(e.contains("reals"));
+      EXPECT_EQ(e["reals"][0].get<double>(), lag1->zeta);
+      EXPECT_EQ(e["reals"][1].get<double>(), lag1->locked_zeta);
+    }
+  }
+  const auto& tc = j["stability"]["trace_check"];
+  EXPECT_NEAR(tc["sum_exponents"].get<double>(), tc["mean_trace"].get<double>(), 1e-6);
 }
 
 TEST(ModeContinuationTest, HighAdvanceRatioLag2StaysOnItsBranch) {
