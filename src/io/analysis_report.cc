@@ -118,13 +118,16 @@ std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r)
   }
   s += "\nFloquet characteristic exponents (per rev; stable if real part < 0; branch: share "
        "of the\ndominant harmonic of the periodic eigenvector, 1 with constant coefficients)\n";
-  s += fmt::format("  {:<10} {:>12} {:>12} {:>7}  {:<9} {}\n", "mode", "real", "imag", "branch",
-                   "", "");
+  s += fmt::format("  {:<10} {:>12} {:>12} {:>7}\n", "mode", "real", "imag", "branch");
+  auto line = [](std::string l) {
+    while (!l.empty() && l.back() == ' ') l.pop_back();
+    return l + "\n";
+  };
   for (const auto& m : r.modes) {
-    s += fmt::format("  {:<10} {:>12.5f} {:>12.5f} {:>7.2f}  {:<9} {}\n",
-                     m.label.empty() ? "?" : m.label, m.zeta, m.omega, m.branch_confidence,
-                     m.zeta < 0 ? "stable" : "UNSTABLE",
-                     m.ambiguous ? "(ambiguous: " + m.note + ")" : m.note);
+    s += line(fmt::format("  {:<10} {:>12.5f} {:>12.5f} {:>7.2f}  {:<9} {}",
+                          m.label.empty() ? "?" : m.label, m.zeta, m.omega, m.branch_confidence,
+                          m.zeta < 0 ? "stable" : "UNSTABLE",
+                          m.ambiguous ? "(ambiguous: " + m.note + ")" : m.note));
     if (m.locked)
       s += fmt::format("  {:<10} {:>12.5f} {:>12.5f} {:>7}  {:<9} second real multiplier\n", "",
                        m.locked_zeta, m.omega, "", m.locked_zeta < 0 ? "stable" : "UNSTABLE");
