@@ -217,6 +217,45 @@ class Monodromy {
   std::vector<Eigen::MatrixXd> d_;
 };
 
+// Two pairs that lock at the same j/2 per rev give four real multipliers, and the two
+// that unlock again may have been followed from different pairs: a complex pair whose
+// members carry labels A and B, and real multipliers labelled A and B. The complex pair
+// keeps the label A of its reported member, the real multipliers of that lock are B's,
+// and all are flagged.
+void ExchangeThroughLocks(const std::vector<FloquetExponent>& exponents,
+                          const std::vector<Track>& tracks, const std::vector<int>& track_of,
+                          const ModeReference& reference, std::vector<IdentifiedMode>* modes) {
+  const int n = static_cast<int>(exponents.size());
+  for (IdentifiedMode& c : *modes) {
+    if (c.is_real || c.reference < 0) continue;
+    const Complex conj = std::conj(exponents[c.exponent].multiplier);
+    int jc = -1;
+    for (int j = 0; j < n; ++j)
+      if (exponents[j].multiplier.imag() < 0.0 &&
+          (jc < 0 || std::abs(exponents[j].multiplier - conj) <
+                         std::abs(exponents[jc].multiplier - conj)))
+        jc = j;
+    if (jc < 0) continue;
+    const int other = tracks[track_of[jc]].label;
+    if (other < 0 || other == c.reference) continue;
+    const std::string a = reference.labels[c.reference], b = reference.labels[other];
+    const std::string why = fmt::format(
+        "two pairs ('{}', '{}') lock at the same frequency and exchange members", a, b);
+    for (IdentifiedMode& r : *modes) {
+      if (!r.is_real || r.reference != c.reference) continue;
+      r.reference = other;
+      r.label = b;
+      r.type = reference.types.empty() ? "" : reference.types[other];
+      r.participation = r.participations.size() ? r.participations[other] : 0.0;
+    }
+    for (IdentifiedMode& r : *modes) {
+      if (&r != &c && !(r.is_real && r.reference == other)) continue;
+      r.ambiguous = true;
+      r.note += (r.note.empty() ? "" : "; ") + why + fmt::format(": the complex pair is '{}'", a);
+    }
+  }
+}
+
 }  // namespace
 
 Eigen::MatrixXd ContinuationStart(const ModeReference& reference, int n) {
@@ -400,6 +439,7 @@ std::vector<IdentifiedMode> LabelByContinuation(const std::vector<FloquetExponen
     }
     modes.push_back(std::move(mode));
   }
+  ExchangeThroughLocks(exponents, tracks, track_of, reference, &modes);
 
   // A locked pair: two real multipliers with one label are one entry.
   std::vector<IdentifiedMode> merged;

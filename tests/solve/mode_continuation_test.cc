@@ -327,6 +327,26 @@ TEST(ModeContinuationTest, WiderChordKeepsTorsionAndFlapLabels) {
   }
 }
 
+// Stiff blade, x_I = -0.05 c, mu = 0.5: flap1 and flap2 both lock at 1.5/rev on the way
+// and unlock with exchanged members (a complex pair followed from both). Every label is
+// one entry, the real pair is one locked entry, and the exchange is flagged.
+TEST(ModeContinuationTest, PairsExchangingMembersThroughALockKeepOneLabelEach) {
+  Case c = Baseline("stiff-inplane");
+  c.blade.x_I = -0.05;
+  const AnalysisResult r = AnalyzeCase(c, 0.5);
+  std::map<std::string, int> seen;
+  for (const auto& m : r.modes) ++seen[m.label];
+  EXPECT_EQ(seen.size(), 6u);
+  for (const auto& [label, count] : seen) EXPECT_EQ(count, 1) << label;
+  int locked = 0, exchanged = 0;
+  for (const auto& m : r.modes) {
+    locked += m.locked;
+    exchanged += m.note.find("exchange members") != std::string::npos;
+  }
+  EXPECT_EQ(locked, 1);
+  EXPECT_EQ(exchanged, 2);
+}
+
 // Nodal coordinates in hover: the analysis itself is slow (n ~ 120), so the hover
 // linearization about the undeflected blade at the trimmed collective stands in for it.
 // Every labelled exponent must be the one of the same label in modal coordinates (within
