@@ -21,6 +21,8 @@ double Since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+}  // namespace
+
 // The labels come from each point's own continuation (solve/mode_continuation.h), so a
 // sweep and `analyze` agree. Tracking along mu is the cross-check: a labelled mode whose
 // eigenvector matches (MAC >= 0.9, conjugates included) a mode of the previous point
@@ -49,8 +51,6 @@ void CrossCheckLabels(const AnalysisResult& previous, AnalysisResult* r) {
                           previous.mu, match->label, best, m.label, own);
   }
 }
-
-}  // namespace
 
 int SweepResult::failed() const {
   return static_cast<int>(std::count_if(points.begin(), points.end(),

@@ -22,6 +22,12 @@ struct SweepPointResult {
   double seconds = 0.0;   // wall time of the point's analysis
 };
 
+// The cross-check of SweepOptions::track: a labelled mode of `r` whose eigenvector
+// matches a mode of `previous` (the preceding point of its line) carrying another label
+// with MAC >= 0.9, better by 0.2 than the mode of its own label, is flagged (ambiguous,
+// note naming both). Labels are not changed.
+void CrossCheckLabels(const AnalysisResult& previous, AnalysisResult* r);
+
 struct SweepOptions {
   int jobs = 0;  // threads; 0: all cores (std::thread::hardware_concurrency)
   // Cross-check each point's labels by MAC tracking from the previous converged point of

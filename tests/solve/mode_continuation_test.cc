@@ -425,5 +425,29 @@ TEST(ModeContinuationTest, SweepAndAnalyzeAgree) {
   }
 }
 
+// The sweep's cross-check flags a label that MAC tracking from the previous point
+// contradicts, and leaves agreeing labels alone.
+TEST(ModeContinuationTest, SweepCrossCheckFlagsOnlyContradictedLabels) {
+  auto mode = [](const std::string& label, int axis) {
+    IdentifiedMode m;
+    m.label = label;
+    m.eigenvector = Eigen::VectorXcd::Unit(4, axis);
+    return m;
+  };
+  AnalysisResult previous, agree, swapped;
+  previous.mu = 0.1;
+  previous.modes = {mode("flap1", 0), mode("lag1", 1)};
+  agree.modes = {mode("flap1", 0), mode("lag1", 1)};
+  swapped.modes = {mode("flap1", 1), mode("lag1", 0)};
+  CrossCheckLabels(previous, &agree);
+  CrossCheckLabels(previous, &swapped);
+  for (const auto& m : agree.modes) EXPECT_FALSE(m.ambiguous) << m.note;
+  for (const auto& m : swapped.modes) {
+    EXPECT_TRUE(m.ambiguous);
+    EXPECT_NE(m.note.find("tracking from mu = 0.1 would call it"), std::string::npos) << m.note;
+  }
+  EXPECT_EQ(swapped.modes[0].label, "flap1");  // flagged, not relabelled
+}
+
 }  // namespace
 }  // namespace rotoraero
