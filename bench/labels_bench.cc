@@ -23,11 +23,7 @@ void BM_LabelModes(benchmark::State& state) {
     benchmark::DoNotOptimize(modes.data());
   }
 }
-BENCHMARK(BM_LabelModes)
-    ->Args({3, 0})
-    ->Args({4, 1})
-    ->Args({0, 0})
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LabelModes)->Args({3, 0})->Args({4, 1})->Args({0, 0})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace rotoraero

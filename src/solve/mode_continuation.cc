@@ -1,14 +1,14 @@
 #include "solve/mode_continuation.h"
 
+#include <fmt/format.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
 #include <tuple>
-
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
-#include <fmt/format.h>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/constants.h"
@@ -23,21 +23,21 @@ constexpr double kMacWeight = 0.1;  // eigenvector term of the matching cost
 
 // One eigenvalue followed along the homotopy.
 struct Track {
-  Complex eta;       // exponent with its branch (per rev), continuous along the path
-  Complex value;     // current eigenvalue: eta in step 2, the multiplier in step 3
+  Complex eta;    // exponent with its branch (per rev), continuous along the path
+  Complex value;  // current eigenvalue: eta in step 2, the multiplier in step 3
   Eigen::VectorXcd vector;
-  int label = -1;    // reference index, -1: unlabelled
-  std::string close; // a close approach to a track of another label, if any
+  int label = -1;     // reference index, -1: unlabelled
+  std::string close;  // a close approach to a track of another label, if any
 };
 
-struct Eigen_ {
+struct Spectrum {
   Eigen::VectorXcd values;
   Eigen::MatrixXcd vectors;
 };
 
-Eigen_ Decompose(const Eigen::MatrixXd& A) {
+Spectrum Decompose(const Eigen::MatrixXd& A) {
   Eigen::EigenSolver<Eigen::MatrixXd> solver(A, true);
-  Eigen_ e{solver.eigenvalues(), solver.eigenvectors()};
+  Spectrum e{solver.eigenvalues(), solver.eigenvectors()};
   for (int j = 0; j < e.vectors.cols(); ++j) e.vectors.col(j).normalize();
   return e;
 }
@@ -58,7 +58,7 @@ struct Matching {
   int worst = -1, rival = -1;  // tracks of the worst ratio
 };
 
-Matching Match(const std::vector<Track>& tracks, const Eigen_& next, bool multiplier) {
+Matching Match(const std::vector<Track>& tracks, const Spectrum& next, bool multiplier) {
   const int n = static_cast<int>(tracks.size());
   Eigen::MatrixXd cost(n, n);
   std::vector<std::tuple<double, int, int>> pairs;
@@ -84,8 +84,8 @@ Matching Match(const std::vector<Track>& tracks, const Eigen_& next, bool multip
     for (int k = 0; k < n; ++k) {
       if (k == j || tracks[owner[k]].label == tracks[i].label) continue;
       // Track i could take column k, or track owner[k] could take column j.
-      for (const auto& [rival, c] : {std::pair{owner[k], cost(i, k)},
-                                     std::pair{owner[k], cost(owner[k], j)}}) {
+      for (const auto& [rival, c] :
+           {std::pair{owner[k], cost(i, k)}, std::pair{owner[k], cost(owner[k], j)}}) {
         const double r = c > 0.0 ? cost(i, j) / c : std::numeric_limits<double>::infinity();
         if (r > m.ratio) {
           m.ratio = r;
@@ -106,7 +106,7 @@ void Continue(const MatrixAt& matrix, bool multiplier, const char* path,
   double t = 0.0, dt = o.initial_step;
   while (t < 1.0) {
     const double t1 = std::min(1.0, t + dt);
-    const Eigen_ next = Decompose(matrix(t1));
+    const Spectrum next = Decompose(matrix(t1));
     const Matching m = Match(*tracks, next, multiplier);
     if (m.ratio > o.separation && dt > o.min_step) {
       dt *= 0.5;
@@ -115,7 +115,9 @@ void Continue(const MatrixAt& matrix, bool multiplier, const char* path,
     if (m.ratio > o.separation && m.worst >= 0) {
       Track& a = (*tracks)[m.worst];
       Track& b = (*tracks)[m.rival];
-      auto name = [&](int l) { return l >= 0 ? "'" + reference.labels[l] + "'" : "an unlabelled exponent"; };
+      auto name = [&](int l) {
+        return l >= 0 ? "'" + reference.labels[l] + "'" : "an unlabelled exponent";
+      };
       const std::string where = fmt::format("{} at {:.3f}", path, t1);
       if (a.close.empty()) a.close = fmt::format("passes close to {} ({})", name(b.label), where);
       if (b.close.empty()) b.close = fmt::format("passes close to {} ({})", name(a.label), where);
@@ -136,7 +138,7 @@ void Continue(const MatrixAt& matrix, bool multiplier, const char* path,
 // start modes are clean, participations near 0 or 1), conjugates share them.
 std::vector<Track> StartTracks(const Eigen::MatrixXd& A0, const ModeReference& reference,
                                const ContinuationOptions& o) {
-  const Eigen_ e = Decompose(A0);
+  const Spectrum e = Decompose(A0);
   const int n = static_cast<int>(e.values.size());
   const int m = static_cast<int>(reference.projection.cols());
   const int refs = static_cast<int>(reference.labels.size());
@@ -232,15 +234,15 @@ void ExchangeThroughLocks(const std::vector<FloquetExponent>& exponents,
     int jc = -1;
     for (int j = 0; j < n; ++j)
       if (exponents[j].multiplier.imag() < 0.0 &&
-          (jc < 0 || std::abs(exponents[j].multiplier - conj) <
-                         std::abs(exponents[jc].multiplier - conj)))
+          (jc < 0 ||
+           std::abs(exponents[j].multiplier - conj) < std::abs(exponents[jc].multiplier - conj)))
         jc = j;
     if (jc < 0) continue;
     const int other = tracks[track_of[jc]].label;
     if (other < 0 || other == c.reference) continue;
     const std::string a = reference.labels[c.reference], b = reference.labels[other];
-    const std::string why = fmt::format(
-        "two pairs ('{}', '{}') lock at the same frequency and exchange members", a, b);
+    const std::string why =
+        fmt::format("two pairs ('{}', '{}') lock at the same frequency and exchange members", a, b);
     for (IdentifiedMode& r : *modes) {
       if (!r.is_real || r.reference != c.reference) continue;
       r.reference = other;
@@ -343,7 +345,7 @@ std::vector<IdentifiedMode> LabelByContinuation(const std::vector<FloquetExponen
   }
 
   // Match the tracks with the given (accurate) exponents.
-  Eigen_ given;
+  Spectrum given;
   given.values.resize(n);
   given.vectors.resize(n, n);
   for (int j = 0; j < n; ++j) {
@@ -416,9 +418,10 @@ std::vector<IdentifiedMode> LabelByContinuation(const std::vector<FloquetExponen
         int second = 0;
         rest.maxCoeff(&second);
         mode.ambiguous = true;
-        mode.note = fmt::format("no dominant harmonic: {:.0f} % at {:.3f}/rev, {:.0f} % at {:.3f}/rev",
-                                100 * energy[best], mode.omega, 100 * energy[second],
-                                std::abs(mode.omega_principal + second - K / 2 + 1));
+        mode.note =
+            fmt::format("no dominant harmonic: {:.0f} % at {:.3f}/rev, {:.0f} % at {:.3f}/rev",
+                        100 * energy[best], mode.omega, 100 * energy[second],
+                        std::abs(mode.omega_principal + second - K / 2 + 1));
       } else if (std::abs(mode.omega - mode.continued_omega) > 0.25) {
         mode.note = fmt::format(
             "harmonic content ({:.0f} %) puts it at {:.3f}/rev, the continuation from the "
@@ -433,9 +436,10 @@ std::vector<IdentifiedMode> LabelByContinuation(const std::vector<FloquetExponen
     }
     if (match.ratio > o.separation && (match.worst == track_of[j] || match.rival == track_of[j])) {
       mode.ambiguous = true;
-      mode.note += (mode.note.empty() ? "" : "; ") +
-                   fmt::format("continued multiplier matches the computed ones only loosely (ratio {:.2f})",
-                               match.ratio);
+      mode.note +=
+          (mode.note.empty() ? "" : "; ") +
+          fmt::format("continued multiplier matches the computed ones only loosely (ratio {:.2f})",
+                      match.ratio);
     }
     modes.push_back(std::move(mode));
   }
@@ -456,8 +460,8 @@ std::vector<IdentifiedMode> LabelByContinuation(const std::vector<FloquetExponen
     if (mode.zeta > keep.zeta) std::swap(keep, mode);
     keep.locked = true;
     keep.locked_zeta = mode.zeta;
-    const std::string lock = fmt::format("real multiplier pair, frequency locked at {:g}/rev",
-                                         keep.omega);
+    const std::string lock =
+        fmt::format("real multiplier pair, frequency locked at {:g}/rev", keep.omega);
     keep.note = keep.note.empty() ? lock : lock + "; " + keep.note;
   }
   return merged;

@@ -17,9 +17,8 @@
 // whose energy share is `branch_confidence`.
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "solve/floquet.h"
 #include "solve/mode_identification.h"
@@ -29,8 +28,8 @@
 namespace rotoraero {
 
 struct ContinuationOptions {
-  double initial_step = 0.125;   // of t and s
-  double min_step = 1.0 / 512;   // below it a close approach is accepted and flagged
+  double initial_step = 0.125;  // of t and s
+  double min_step = 1.0 / 512;  // below it a close approach is accepted and flagged
   // A step is accepted when every match costs less than `separation` times its nearest
   // rival carrying another label.
   double separation = 0.5;

@@ -5,12 +5,12 @@
 // failure cases of issue 9 on the paper's blades.
 #include "solve/mode_continuation.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <complex>
 #include <map>
-
-#include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "blade/case_file.h"
@@ -65,7 +65,8 @@ struct Branch {
 Branch HarmonicReference(const PeriodicInterpolant& B, const FloquetExponent& e,
                          const ModeReference& ref, double continued) {
   const int n = static_cast<int>(e.eigenvector.size());
-  const int m = static_cast<int>(ref.projection.cols()), R = static_cast<int>(ref.projection.rows());
+  const int m = static_cast<int>(ref.projection.cols()),
+            R = static_cast<int>(ref.projection.rows());
   const int K = 64;
   OdeOptions o;
   o.tolerance = 1e-10;
@@ -73,14 +74,14 @@ Branch HarmonicReference(const PeriodicInterpolant& B, const FloquetExponent& e,
   for (int k = 0; k < K; ++k) psi.push_back(2 * kPi * k / K);
   Eigen::MatrixXcd x = Eigen::MatrixXcd::Zero(n, K);
   for (int part = 0; part < 2; ++part) {  // real and imaginary parts of v
-    const Eigen::VectorXd v0 = part == 0 ? Eigen::VectorXd(e.eigenvector.real()) : Eigen::VectorXd(e.eigenvector.imag());
-    OdeResult r = Integrate(
-        [&](double p, const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> qd) {
-          qd = At(B, p) * q;
-        },
-        0.0, 2 * kPi, v0, psi, o);
+    const Eigen::VectorXd v0 =
+        part == 0 ? Eigen::VectorXd(e.eigenvector.real()) : Eigen::VectorXd(e.eigenvector.imag());
+    OdeResult r = Integrate([&](double p, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                Eigen::Ref<Eigen::VectorXd> qd) { qd = At(B, p) * q; },
+                            0.0, 2 * kPi, v0, psi, o);
     EXPECT_TRUE(r.summary.success);
-    for (int k = 0; k < K; ++k) x.col(k) += (part == 0 ? Complex(1) : Complex(0, 1)) * r.x[k].cast<Complex>();
+    for (int k = 0; k < K; ++k)
+      x.col(k) += (part == 0 ? Complex(1) : Complex(0, 1)) * r.x[k].cast<Complex>();
   }
   const double wp = std::abs(e.omega);
   const Complex eta(e.zeta, wp);
@@ -90,7 +91,8 @@ Branch HarmonicReference(const PeriodicInterpolant& B, const FloquetExponent& e,
     for (int j = 0; j < K; ++j) {
       Eigen::VectorXcd a(2 * R);
       for (int r = 0; r < R; ++r) {
-        a[r] = std::max(ref.frequencies[r], 0.1) * (ref.projection.row(r).cast<Complex>() * x.col(j).head(m))(0);
+        a[r] = std::max(ref.frequencies[r], 0.1) *
+               (ref.projection.row(r).cast<Complex>() * x.col(j).head(m))(0);
         a[R + r] = (ref.projection.row(r).cast<Complex>() * x.col(j).segment(m, m))(0);
       }
       c += std::exp(-eta * psi[j]) * std::polar(1.0 / K, -k * psi[j]) * a;
@@ -253,9 +255,8 @@ TEST(ModeContinuationTest, HoverFrequenciesAreEigenvaluesOfBForBothBases) {
 // content, and the labels of the issue's failure cases.
 void ExpectHarmonicBranches(const AnalysisResult& r) {
   for (const IdentifiedMode& m : r.modes) {
-    const Branch b = HarmonicReference(r.response.linearization,
-                                       r.response.exponents()[m.exponent], r.reference,
-                                       m.continued_omega);
+    const Branch b = HarmonicReference(r.response.linearization, r.response.exponents()[m.exponent],
+                                       r.reference, m.continued_omega);
     EXPECT_NEAR(m.omega, b.omega, 0.01) << m.label;
     EXPECT_NEAR(m.branch_confidence, b.share, 0.02) << m.label;
   }
@@ -356,8 +357,8 @@ TEST(ModeContinuationTest, NodalHoverLabelsTheModalExponents) {
   Structure s = BuildStructure(c);
   const TrimResult trim = TrimCase(c, s, 0.0);
   ASSERT_TRUE(trim.converged);
-  const OperatingPoint point{.theta0 = trim.theta0, .theta1c = 0, .theta1s = 0, .mu = 0,
-                             .lambda = trim.lambda};
+  const OperatingPoint point{
+      .theta0 = trim.theta0, .theta1c = 0, .theta1s = 0, .mu = 0, .lambda = trim.lambda};
   auto labels = [&](Coordinates coordinates) {
     Case k = c;
     k.solution.coordinates = coordinates;
@@ -410,8 +411,7 @@ TEST(ModeContinuationTest, SweepAndAnalyzeAgree) {
   const SweepResult sweep = RunSweep(
       [](std::vector<std::string> overrides) {
         overrides.push_back("solution.basis=uncoupled");
-        return LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml",
-                        overrides);
+        return LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml", overrides);
       },
       spec, {.jobs = 1});
   Case c = Baseline("stiff-inplane");
