@@ -81,6 +81,13 @@ CsvTable SweepExponentTable(const SweepSpec& spec, const SweepResult& r) {
                              std::int64_t{primary ? 1 : 0}, conv,
                              std::int64_t{m.ambiguous ? 1 : 0}, m.participation, a.failure});
       t.AddRow(std::move(row));
+      if (m.locked) {  // the second real multiplier of a locked pair (one entry in `modes`)
+        auto second = KeyCells(p);
+        second.insert(second.end(), {m.label, m.locked_zeta, m.omega, std::int64_t{0}, conv,
+                                     std::int64_t{m.ambiguous ? 1 : 0}, m.participation,
+                                     a.failure});
+        t.AddRow(std::move(second));
+      }
     }
   }
   return t;
