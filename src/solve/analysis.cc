@@ -1,10 +1,5 @@
 #include "solve/analysis.h"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
-#include <fmt/format.h>
-
 #include "core/constants.h"
 #include "core/error.h"
 #include "fem/modes.h"
