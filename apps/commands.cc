@@ -20,6 +20,7 @@
 #include "io/table_writer.h"
 #include "io/sweep_spec.h"
 #include "solve/analysis.h"
+#include "study/convergence.h"
 #include "study/paper.h"
 #include "study/sweep.h"
 #include "study/sweep_output.h"
@@ -118,9 +119,35 @@ void RegisterAnalyze(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--output", *out,
                   "Also write DIR/tip_response.csv, DIR/exponents.csv and DIR/analysis.json");
-  cmd->callback([args, mu, out]() {
+  auto convergence = std::make_shared<bool>(false);
+  auto convergence_tol = std::make_shared<double>(1e-3);
+  cmd->add_flag("--convergence", *convergence,
+                "Basis convergence: the least damped exponents for growing modal bases");
+  cmd->add_option("--convergence-tol", *convergence_tol,
+                  "Tolerance on the real parts for --convergence, per rev")
+      ->check(CLI::Range(1e-8, 1.0))
+      ->capture_default_str();
+  cmd->callback([args, mu, out, convergence, convergence_tol]() {
     Case c = LoadCase(args->case_file, args->sets);
     double m = *mu >= 0 ? *mu : c.flight.mu;
+    if (*convergence) {
+      if (c.model.type != ModelType::kElasticBlade)
+        throw InputError(args->case_file, "model.type",
+                         "--convergence needs the elastic-blade model");
+      if (!out->empty()) throw InputError("--output: not available with --convergence");
+      auto load = [&](const std::vector<std::string>& overrides) {
+        std::vector<std::string> sets = args->sets;
+        sets.insert(sets.end(), overrides.begin(), overrides.end());
+        return LoadCase(args->case_file, sets);
+      };
+      BasisConvergence b = RunBasisConvergence(load, c, m, *convergence_tol);
+      if (args->format == "json")
+        std::cout << ConvergenceJson(b).dump(2) << "\n";
+      else
+        std::cout << ConvergenceTable(b);
+      if (b.failed()) g_status = 1;
+      return;
+    }
     AnalysisResult r;
     if (c.model.type == ModelType::kRigidFlap) {
       r = AnalyzeRigidFlap(c, m);

@@ -10,7 +10,10 @@
 namespace rotoraero {
 namespace {
 
-Case Stiff() { return LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml"); }
+Case Stiff() {
+  return LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml",
+                  {"solution.modes=6"});  // the paper's basis (the default is 12: basis_bench)
+}
 
 void BM_Analyze(benchmark::State& state) {
   Case c = Stiff();

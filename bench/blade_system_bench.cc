@@ -13,7 +13,8 @@ struct Setup {
   Structure s;
   std::unique_ptr<BladeSystem> sys;
   Setup(Coordinates coords, JacobianMethod jac)
-      : c(LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml")),
+      : c(LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml",
+                   {"solution.modes=6"})),
         s(BuildStructure(c)) {
     c.solution.coordinates = coords;
     BladeSystemOptions o;

@@ -65,7 +65,9 @@ enum class FloquetAlgorithm { kSinglePass, kNPass };
 // [solution]
 struct SolutionOptions {
   Basis basis = Basis::kCoupled;
-  int modes = 6;             // coupled basis: number of rotating coupled modes
+  // Coupled basis: number of rotating coupled modes. 12 (not the paper's 6) so the least
+  // damped exponents are converged: the basis convergence study in docs/user-guide.md.
+  int modes = 12;
   int modes_per_dof = 2;     // uncoupled basis: modes per degree of freedom (flap, lag, torsion)
   Coordinates coordinates = Coordinates::kModal;
   JacobianMethod jacobian = JacobianMethod::kAutomatic;

@@ -637,6 +637,10 @@ Case ParseCase(std::string_view toml_text, const std::string& source_name,
   if (c.name.empty()) c.name = "case";
   std::set<std::string> given;
   Walk(reader, root, "", c, given);
+  // The default coupled basis (case.h), capped at all the modes a small mesh has.
+  if (!given.count("solution.modes") && c.blade.nodes.size() >= 2)
+    c.solution.modes = std::min(
+        c.solution.modes, kDofsPerElement * (static_cast<int>(c.blade.nodes.size()) - 1));
 
   Checker checker(NodeLocator(reader, root));
   if (c.name.empty()) checker.Fail("case.name", "must not be empty");

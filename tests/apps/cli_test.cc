@@ -87,7 +87,7 @@ TEST(CliTest, AnalyzeRigidFlapGivesTheTextbookExponents) {
 TEST(CliTest, AnalyzeJsonHasTheDocumentedFields) {
   std::string dir = ::testing::TempDir() + "/rotoraero-analyze";
   CliRun r = Rotoraero("analyze " + Case("soft-inplane.toml") +
-                       " --mu 0.2 --format json --output " + dir);
+                       " --mu 0.2 --set solution.modes=6 --format json --output " + dir);
   ASSERT_EQ(r.status, 0);
   auto j = nlohmann::json::parse(r.out);
   for (const char* k : {"mu", "trim", "response", "stability", "history"})

@@ -57,7 +57,7 @@ void ExpectDefaultsExceptBlade(const Case& c) {
   EXPECT_EQ(c.rotor.moment_coefficient, 0.0);
   EXPECT_EQ(c.flight.mu, 0.0);
   EXPECT_EQ(c.solution.basis, Basis::kCoupled);
-  EXPECT_EQ(c.solution.modes, 6);
+  EXPECT_EQ(c.solution.modes, 12);
   EXPECT_EQ(c.solution.modes_per_dof, 2);
   EXPECT_EQ(c.solution.coordinates, Coordinates::kModal);
   EXPECT_EQ(c.solution.jacobian, JacobianMethod::kAutomatic);
@@ -121,7 +121,7 @@ TEST(CaseFileTest, StiffAndSoftInplaneAreThePaperBaselines) {
     EXPECT_EQ(c.rotor.drag_coefficient, 0.01);
     EXPECT_EQ(c.rotor.flat_plate_area, 0.01);
     EXPECT_EQ(c.solution.basis, Basis::kCoupled);
-    EXPECT_EQ(c.solution.modes, 6);
+    EXPECT_EQ(c.solution.modes, 12);  // the converged default (the paper used 6)
     // c/R = pi sigma / b.
     EXPECT_NEAR(c.blade.chord, 3.14159265358979 * c.rotor.solidity / c.rotor.blades, 1e-5);
   }

@@ -14,8 +14,11 @@
 namespace rotoraero {
 namespace {
 
+// With the paper's six coupled modes (the default is 12): these tests are about the
+// solvers, not the basis.
 Case Baseline(const std::string& name) {
-  return LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/" + name + ".toml");
+  return LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/" + name + ".toml",
+                  {"solution.modes=6"});
 }
 
 // In hover the blade's equations have constant coefficients about the converged

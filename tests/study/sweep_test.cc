@@ -26,6 +26,9 @@ std::string CasePath(const std::string& name) {
   return std::string(ROTORAERO_SOURCE_DIR) + "/cases/" + name;
 }
 
+// The paper's six coupled modes (the labels these tests expect; the default is 12).
+const char* const kPaperBasis = "solution.modes=6";
+
 auto Loader(const std::string& name, std::vector<std::string> sets = {}) {
   return [path = CasePath(name), sets](const std::vector<std::string>& overrides) {
     std::vector<std::string> all = sets;
@@ -176,7 +179,7 @@ TEST(SweepTest, PlotsAreWrittenFromTheCsvFiles) {
 // Elastic blade: tracking keeps one label per mode from hover to mu = 0.1.
 TEST(SweepTest, ElasticBladeLabelsStayConsistentAlongMu) {
   SweepSpec spec = ParseSweepSpec("0:0.1:0.05", {});
-  SweepResult r = RunSweep(Loader("stiff-inplane.toml"), spec, {.jobs = 2});
+  SweepResult r = RunSweep(Loader("stiff-inplane.toml", {kPaperBasis}), spec, {.jobs = 2});
   ASSERT_EQ(r.points.size(), 3u);
   std::vector<std::string> labels0;
   for (const auto& m : r.points[0].result.modes) labels0.push_back(m.label);
@@ -213,7 +216,7 @@ TEST(SweepTest, ElasticBladeLabelsStayConsistentAlongMu) {
 // the six labels exactly once as a curve (primary row), and no exponent is left unlabelled.
 TEST(SweepTest, EveryLabelSurvivesFrequencyLocks) {
   SweepSpec spec = ParseSweepSpec("0:0.5:0.05", {"blade.x_I=-0.05"});
-  SweepResult r = RunSweep(Loader("stiff-inplane.toml"), spec, {.jobs = 2});
+  SweepResult r = RunSweep(Loader("stiff-inplane.toml", {kPaperBasis}), spec, {.jobs = 2});
   int locked = 0;
   for (const SweepPointResult& p : r.points) {
     ASSERT_TRUE(p.result.ok()) << p.result.failure;
