@@ -293,6 +293,8 @@ void RegisterPaper(CLI::App& app) {
     progress.Finish();
     std::cout << fmt::format("Celi & Friedmann (1988): {} analyses on {} threads in {}, {} failed\n",
                              s.analyses, s.jobs, FormatDuration(s.seconds), s.failed);
+    std::cout << fmt::format("  {:<13} {:<18} {:<18} {}\n", "item", "paper's basis",
+                             "converged basis", "the paper");
     for (const auto& v : s.verdicts) {
       std::string paper = v.paper;
       if (paper.size() > 70) {
@@ -300,8 +302,10 @@ void RegisterPaper(CLI::App& app) {
         while (cut > 0 && (static_cast<unsigned char>(paper[cut]) & 0xC0) == 0x80) --cut;
         paper = paper.substr(0, cut) + "...";  // at a UTF-8 character boundary
       }
-      std::cout << fmt::format("  {:<13} {:<18} {}\n", v.item,
-                               v.verdict.substr(0, v.verdict.find(" (")), paper);
+      const std::string converged = v.converged.substr(0, v.converged.find(" ("));
+      std::cout << fmt::format("  {:<13} {:<18} {:<18} {}\n", v.item,
+                               v.verdict.substr(0, v.verdict.find(" (")),
+                               converged.empty() ? "-" : converged, paper);
     }
     std::cout << "  report: " << (std::filesystem::path(*out) / "REPORT.md").string() << "\n";
     WarnPlots(s.no_gnuplot, s.plot_warning);

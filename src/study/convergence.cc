@@ -89,7 +89,17 @@ BasisConvergence RunBasisConvergence(
     if (b.axis.values[i] == own_n) b.own = static_cast<int>(i);
   SweepSpec spec{.mu = {mu}, .vary = {b.axis}};
   b.sweep = RunSweep(load, spec, {.jobs = jobs, .track = false});
+  EvaluateBasisConvergence(&b);
+  return b;
+}
 
+void EvaluateBasisConvergence(BasisConvergence* out) {
+  BasisConvergence& b = *out;
+  b.rows.clear();
+  b.change.clear();
+  b.difference.clear();
+  b.worst.clear();
+  b.converged_from = -1;
   const int n = static_cast<int>(b.sweep.points.size());
   std::vector<std::string> labels = {kLeastDamped};
   for (const std::string& l : SweepModeLabels(b.sweep)) labels.push_back(l);
@@ -118,10 +128,9 @@ BasisConvergence RunBasisConvergence(
     b.difference.push_back(i == n - 1 ? kNan : d);
     b.worst.push_back(i == n - 1 ? "" : worst);
   }
-  for (int i = n - 2; i >= 0 && std::isfinite(b.difference[i]) && b.difference[i] < tolerance;
+  for (int i = n - 2; i >= 0 && std::isfinite(b.difference[i]) && b.difference[i] < b.tolerance;
        --i)
     b.converged_from = i;
-  return b;
 }
 
 std::string ConvergenceTable(const BasisConvergence& b) {

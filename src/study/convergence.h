@@ -60,6 +60,10 @@ BasisConvergence RunBasisConvergence(
     const std::function<Case(const std::vector<std::string>&)>& load, const Case& c, double mu,
     double tolerance, int jobs = 0);
 
+// Fills rows, change, difference, worst and converged_from from `sweep` (one point per
+// basis of `axis`, in order) and the tolerance.
+void EvaluateBasisConvergence(BasisConvergence* b);
+
 // The terminal table and its verdict lines; and the JSON document.
 std::string ConvergenceTable(const BasisConvergence& b);
 nlohmann::json ConvergenceJson(const BasisConvergence& b);

@@ -14,6 +14,7 @@
 #include "io/plot.h"
 #include "io/table_writer.h"
 #include "study/baseline_cases.h"
+#include "study/paper_verdicts.h"
 #include "study/sweep.h"
 #include "study/sweep_output.h"
 
@@ -53,6 +54,11 @@ std::string Pct(double x) { return std::isfinite(x) ? fmt::format("{:+.0f} %", 1
 std::string F4(double x) { return std::isfinite(x) ? fmt::format("{:.4f}", x) : "-"; }
 std::string F5(double x) { return std::isfinite(x) ? fmt::format("{:.5f}", x) : "-"; }
 
+// The paper's basis, set explicitly on every run of the reproduction; the twin runs
+// ("+c") take the converged default of the case files (blade/case.h).
+const char* const kPaperBasis = "solution.modes=6";
+const char* const kConverged = "+c";
+
 enum class BladeKind { kStiff, kSoft };
 
 Case Baseline(BladeKind b, const std::vector<std::string>& overrides) {
@@ -67,8 +73,20 @@ struct Run {
   SweepSpec spec;
   std::vector<std::string> sets;  // fixed overrides
   bool tolerance_study = false;
+  bool converged_basis = false;  // the default basis instead of the paper's six modes
   SweepResult result;
   bool done = false;
+
+  // "6 coupled modes", "2 uncoupled modes per degree of freedom", from the points' cases.
+  std::string BasisName() const {
+    for (const SweepPointResult& p : result.points) {
+      const SolutionOptions& s = p.input.solution;
+      return s.basis == Basis::kCoupled
+                 ? fmt::format("{} coupled modes", s.modes)
+                 : fmt::format("{} uncoupled modes per degree of freedom", s.modes_per_dof);
+    }
+    return "no basis";
+  }
 
   std::string key() const { return spec.vary.empty() ? "" : spec.vary[0].key; }
   std::string short_key() const { return key().substr(key().rfind('.') + 1); }
@@ -156,15 +174,37 @@ std::string FamilyKey(const std::string& family) {
   return "blade." + family.substr(family.find('-') + 1);
 }
 
-// The runs each item needs.
+// Values of the Table 1 case that the paper does not give, changed one at a time in a
+// what-if table (the baseline keeps ours, docs/theory.md).
+struct WhatIf {
+  const char* key;
+  std::vector<double> values;
+  const char* why;
+};
+const std::vector<WhatIf>& WhatIfs() {
+  static const std::vector<WhatIf> w = {
+      {"blade.chord", {0.0733}, "c/R = π σ / b with three blades instead of four"},
+      {"blade.km2", {0.0177, 0.035}, "mass radius of gyration k_m2 / R"},
+      {"rotor.flat_plate_area", {0.005, 0.02}, "f / (π R²), half and double ours"},
+  };
+  return w;
+}
+
+// The runs each item needs (stability items: with their converged-basis twins).
 std::vector<std::string> Needs(const std::string& item) {
-  if (item == "table1") return {"validation"};
+  if (item == "table1") {
+    std::vector<std::string> ids = {"validation", std::string("validation") + kConverged};
+    for (const WhatIf& w : WhatIfs()) ids.push_back(std::string("whatif-") + w.key);
+    return ids;
+  }
   if (item == "fig1") return {"validation", "validation-coupled"};
   if (item == "fig2") return {std::begin(kFigureRuns), std::end(kFigureRuns)};
   if (item == "fig3") return {"tolerance-stiff", "tolerance-soft"};
   for (const Figure& f : Figures())
-    if (item == fmt::format("fig{}", f.number))
-      return {BladeName(f.run) + "-baseline", f.run + "-offsets"};
+    if (item == fmt::format("fig{}", f.number)) {
+      const std::string base = BladeName(f.run) + "-baseline", off = f.run + "-offsets";
+      return {base, off, base + kConverged, off + kConverged};
+    }
   return {};
 }
 
@@ -180,6 +220,12 @@ std::map<std::string, Run> AllRuns() {
       r.spec.vary = {{FamilyKey(s.substr(0, s.rfind('-'))), {kOffsets.front(), kOffsets.back()}}};
     runs[id] = r;
   }
+  for (const char* id : kFigureRuns) {
+    Run c = runs.at(id);
+    c.id += kConverged;
+    c.converged_basis = true;
+    runs[c.id] = c;
+  }
   Run v;
   v.id = "validation";
   v.spec.mu = {0.4};
@@ -189,6 +235,17 @@ std::map<std::string, Run> AllRuns() {
   vc.id = "validation-coupled";
   vc.spec.mu = {0.4};
   runs[vc.id] = vc;
+  Run vcc = vc;  // Table 1 with the converged (coupled) basis
+  vcc.id = std::string("validation") + kConverged;
+  vcc.converged_basis = true;
+  runs[vcc.id] = vcc;
+  // Table 1 with values the paper does not give changed one at a time (its basis).
+  for (const WhatIf& w : WhatIfs()) {
+    Run r = v;
+    r.id = std::string("whatif-") + w.key;
+    r.spec.vary = {{w.key, w.values}};
+    runs[r.id] = r;
+  }
   for (BladeKind b : {BladeKind::kStiff, BladeKind::kSoft}) {
     Run t;
     t.id = b == BladeKind::kStiff ? "tolerance-stiff" : "tolerance-soft";
@@ -234,11 +291,19 @@ std::vector<std::string> NeededRuns(const std::vector<std::string>& items) {
   return ids;
 }
 
-struct Finding {
-  std::string item;     // "Fig. 4"
+// A finding of the paper tested on one set of runs.
+struct Claim {
   std::string paper;    // the paper's statement
   std::string ours;     // what we get, with numbers
-  std::string verdict;  // "reproduced", "partly", "not reproduced", "no statement"
+  std::string verdict;  // "reproduced", "partly reproduced", "not reproduced", ...
+};
+
+struct Finding {
+  std::string item;  // "Fig. 4"
+  Claim claim;       // with the paper's basis
+  std::string basis;
+  Claim converged;   // with the converged basis (ours, verdict empty: not run)
+  std::string converged_basis;
 };
 
 class Report {
@@ -260,10 +325,27 @@ class Report {
     md_ += fmt::format("![{}]({}.png)\n\n", alt, name);
   }
 
+  // Records a finding and writes it as a list item: ours with the paper's basis and, when
+  // computed, with the converged basis and whether the verdict survives.
+  void Add(const std::string& item, const Claim& a, const std::string& basis, const Claim* c,
+           const std::string& converged_basis, bool item_title = false) {
+    findings_.push_back({item, a, basis, c ? *c : Claim{}, c ? converged_basis : ""});
+    md_ += item_title ? fmt::format("- **{}.** *{}*\n", item, a.paper)
+                      : fmt::format("- **Paper:** {}\n", a.paper);
+    md_ += fmt::format("  **Ours ({}):** {} **Verdict: {}.**\n", basis, a.ours, a.verdict);
+    if (c && !c->ours.empty())
+      md_ += fmt::format("  **With {}:** {} **Verdict: {}** (the verdict {}).\n",
+                         converged_basis, c->ours, c->verdict,
+                         Survival(a.verdict, c->verdict));
+  }
+
   const PaperOptions& opt_;
   PaperSummary summary_;
   std::string md_;
   std::vector<Finding> findings_;
+  std::string table1_closest_;  // the what-if closest to Table 1 ("" none)
+  // "6 coupled modes" and "12 coupled modes", from the case files.
+  std::string paper_basis_, converged_basis_;
 };
 
 // "x_I = -0.05 c", "x_I = 0".
@@ -336,17 +418,11 @@ void TipFigure(Report& rep, const Run& run, const Figure& f) {
   }
 }
 
-std::string Verdict(bool full, bool part) {
-  return full ? "reproduced" : part ? "partly reproduced" : "not reproduced";
-}
-
-// The findings of the paper's text and conclusions, tested on our numbers.
-void AddFindings(Report& rep, const std::map<std::string, Run>& runs, const Figure& f) {
-  const Run& r = runs.at(f.run);
+// The findings of the paper's text on figure `f`, tested on the family run `r`.
+std::vector<Claim> FigureClaims(const Run& r, const Figure& f) {
+  std::vector<Claim> claims;
   auto add = [&](std::string paper, std::string ours, std::string verdict) {
-    rep.findings_.push_back({fmt::format("Fig. {}", f.number), paper, ours, verdict});
-    rep.md_ += fmt::format("- **Paper:** {}\n  **Ours:** {} **Verdict: {}.**\n", paper, ours,
-                           verdict);
+    claims.push_back({paper, ours, verdict});
   };
   auto ratio_finding = [&](double v, const std::string& paper) {
     const double pp0 = r.TipPeakToPeak(0, f.tip_mu), pp = r.TipPeakToPeak(v, f.tip_mu);
@@ -355,7 +431,7 @@ void AddFindings(Report& rep, const std::map<std::string, Run>& runs, const Figu
         fmt::format("peak-to-peak tip torsion {:.2f} deg at {} against {:.2f} deg with no offset "
                     "(x{:.2f}); at the opposite offset {:.2f} deg.",
                     pp, OffsetTitle(r, v), pp0, q, r.TipPeakToPeak(-v, f.tip_mu)),
-        Verdict(q >= 1.5, q > 1.1));
+        RatioVerdict(q));
   };
   switch (f.number) {
     case 4: {
@@ -364,7 +440,7 @@ void AddFindings(Report& rep, const std::map<std::string, Run>& runs, const Figu
           "range of advance ratios considered.",
           fmt::format("largest ζ_L1 over μ ≤ 0.5 is {} (first ζ ≥ 0 at μ = {}).", F5(mx0),
                       std::isfinite(on0) ? FormatDouble(on0) : "none"),
-          Verdict(mx0 > 0, mx0 > -0.005));
+          InstabilityVerdict(mx0));
       auto [mxp, onp] = r.MaxAndOnset(0.05, "lag1");
       auto [bp, np] = r.CountBelow(0.05, 0, "lag1");
       add("moving the CG ahead of the EA (x_I > 0) is stabilizing and eliminates the lag "
@@ -456,24 +532,89 @@ void AddFindings(Report& rep, const std::map<std::string, Run>& runs, const Figu
     default:
       break;
   }
+  return claims;
+}
+
+// Figure `f`'s findings with the paper's basis and, when run, the converged one.
+void AddFindings(Report& rep, const std::map<std::string, Run>& runs, const Figure& f) {
+  const Run& r = runs.at(f.run);
+  const Run& c = runs.at(f.run + kConverged);
+  const std::vector<Claim> a = FigureClaims(r, f);
+  const std::vector<Claim> b = c.done ? FigureClaims(c, f) : std::vector<Claim>{};
+  for (size_t i = 0; i < a.size(); ++i)
+    rep.Add(fmt::format("Fig. {}", f.number), a[i], r.BasisName(), i < b.size() ? &b[i] : nullptr,
+            c.BasisName());
   rep.md_ += "\n";
 }
 
-void WriteTable1(Report& rep, const Run& v) {
-  const SweepPointResult* p = v.At(0, 0.4);
-  rep.md_ += "## Table 1: validation, stiff in-plane, μ = 0.4, two uncoupled modes per degree "
-             "of freedom\n\n";
-  CsvTable t({"mode", "ours", "paper_A", "paper_B", "ours_vs_A", "ours_vs_B"});
-  rep.md_ += "| mode | ours | paper (A) present work | paper (B) Ref. 22 | ours vs (A) | ours vs "
-             "(B) |\n| --- | --- | --- | --- | --- | --- |\n";
-  double worst = 0;
+// Table 1 on one run (at the what-if `value` of its varied key, 0 without): our real
+// parts of the paper's modes, their relative differences from column (A), family sums.
+struct Table1Values {
+  std::vector<double> zeta, diff;  // per kTable1 entry
+  double worst = kNan, best = kNan;  // largest, smallest |relative difference| from (A)
+  double mean = kNan;                // mean |relative difference| (nan: a mode missing)
+  FamilySums sums;
+};
+Table1Values Table1Of(const Run& r, double value = 0) {
+  Table1Values t;
+  std::vector<std::pair<std::string, double>> lz;
+  double worst = 0, best = std::numeric_limits<double>::infinity();
   for (const PaperExponent& e : kTable1) {
-    const double z = v.Zeta(0, 0.4, e.mode);
-    const double da = (z - e.a) / std::abs(e.a), db = (z - e.b) / std::abs(e.b);
-    worst = std::max(worst, std::isfinite(da) ? std::abs(da) : 1e300);
-    t.AddRow({std::string(e.mode), z, e.a, e.b, da, db});
-    rep.md_ += fmt::format("| {} | {} | {} | {} | {} | {} |\n", e.mode, F5(z), e.a, e.b, Pct(da),
-                           Pct(db));
+    const double z = r.Zeta(value, 0.4, e.mode);
+    const double d = (z - e.a) / std::abs(e.a);
+    t.zeta.push_back(z);
+    t.diff.push_back(d);
+    lz.push_back({e.mode, z});
+    worst = std::isfinite(d) ? std::max(worst, std::abs(d)) : std::numeric_limits<double>::infinity();
+    if (std::isfinite(d)) best = std::min(best, std::abs(d));
+  }
+  t.worst = worst;
+  t.best = best;
+  double sum = 0;
+  for (double d : t.diff) sum += std::abs(d);
+  t.mean = sum / static_cast<double>(t.diff.size());
+  t.sums = SumByFamily(lz);
+  return t;
+}
+FamilySums PaperTable1Sums() {
+  std::vector<std::pair<std::string, double>> lz;
+  for (const PaperExponent& e : kTable1) lz.push_back({e.mode, e.a});
+  return SumByFamily(lz);
+}
+std::string PctRange(const Table1Values& t) {
+  if (!std::isfinite(t.worst)) return "- (a mode of the table is missing)";
+  return fmt::format("{:.0f} to {:.0f} % (mean {:.0f} %)", 100 * t.best, 100 * t.worst,
+                     100 * t.mean);
+}
+Claim Table1Claim(const Table1Values& t) {
+  return {"the finite-element and global Galerkin programs agree within 0.3-11 %.",
+          fmt::format("our real parts differ from column (A) by {}.", PctRange(t)),
+          Table1Verdict(t.worst)};
+}
+// "1.92" (the paper's family sum over ours), "-" if either is missing or zero.
+std::string Ratio(double paper, double ours) {
+  return std::isfinite(ours) && ours != 0.0 && std::isfinite(paper)
+             ? fmt::format("{:.2f}", paper / ours)
+             : "-";
+}
+
+void WriteTable1(Report& rep, const std::map<std::string, Run>& runs) {
+  const Run& v = runs.at("validation");
+  const Run& vc = runs.at(std::string("validation") + kConverged);
+  const SweepPointResult* p = v.At(0, 0.4);
+  const Table1Values ours = Table1Of(v), conv = Table1Of(vc);
+  rep.md_ += fmt::format("## Table 1: validation, stiff in-plane, μ = 0.4, {}\n\n", v.BasisName());
+  CsvTable t({"mode", "ours", "paper_A", "paper_B", "ours_vs_A", "ours_vs_B", "ours_converged"});
+  rep.md_ += fmt::format(
+      "| mode | ours | paper (A) present work | paper (B) Ref. 22 | ours vs (A) | ours vs (B) | "
+      "ours, {} |\n| --- | --- | --- | --- | --- | --- | --- |\n",
+      vc.BasisName());
+  for (size_t i = 0; i < std::size(kTable1); ++i) {
+    const PaperExponent& e = kTable1[i];
+    const double z = ours.zeta[i], db = (z - e.b) / std::abs(e.b);
+    t.AddRow({std::string(e.mode), z, e.a, e.b, ours.diff[i], db, conv.zeta[i]});
+    rep.md_ += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", e.mode, F5(z), e.a, e.b,
+                           Pct(ours.diff[i]), Pct(db), F5(conv.zeta[i]));
   }
   rep.Csv("table1.csv", t);
   rep.md_ += "\n";
@@ -485,21 +626,70 @@ void WriteTable1(Report& rep, const Run& v) {
                              F4(m.omega));
     rep.md_ += "\n";
   }
-  // Reproduced within the paper's own spread between its two programs (11 %).
-  const std::string verdict = Verdict(worst <= 0.112, worst <= 0.25);
-  rep.findings_.push_back(
-      {"Table 1", "the finite-element and global Galerkin programs agree within 0.3-11 %.",
-       fmt::format("our real parts differ from column (A) by up to {:.0f} %.", 100 * worst),
-       verdict});
+  const Claim a = Table1Claim(ours), c = Table1Claim(conv);
+  rep.Add("Table 1", a, v.BasisName(), vc.done ? &c : nullptr, vc.BasisName());
+  rep.md_ += "\n";
+
+  // What the sums of the real parts show: the trace of the linearized system is the sum
+  // of all exponents (Liouville), so a family's sum is its share of the damping.
+  const FamilySums pa = PaperTable1Sums();
   rep.md_ += fmt::format(
-      "**Paper:** both of its programs agree within 0.3 to 11 %. **Ours:** we differ from "
-      "column (A) by up to {:.0f} %. **Verdict: {}.** All modes are stable, as in the paper. "
-      "Flap1 is the telling one: the paper's -0.38 exceeds the rigid-blade bound γ/16 = "
-      "0.344 on the average flap damping (Liouville: det Φ = exp(-γπ/4)), which points to a "
-      "different aerodynamic or inertial scale in Ref. 22 (for example the blade inertia in "
-      "the Lock number); the torsion damping scales with 1/(m k_m²), and the paper does not "
-      "give k_m (we use k_m2 = 0.025 R; see docs/theory.md).\n\n",
-      100 * worst, verdict);
+      "**Damping by family.** Sums of the real parts of the table's modes, by type (flap: "
+      "flap1 + flap2; lag: lag2; torsion: torsion1 + torsion2):\n\n"
+      "| family | paper (A) | ours | paper / ours | ours, {} |\n| --- | --- | --- | --- | --- |\n"
+      "| flap | {:.4f} | {} | {} | {} |\n| lag | {:.4f} | {} | {} | {} |\n"
+      "| torsion | {:.4f} | {} | {} | {} |\n\n",
+      vc.BasisName(), pa.flap, F4(ours.sums.flap), Ratio(pa.flap, ours.sums.flap),
+      F4(conv.sums.flap), pa.lag, F4(ours.sums.lag), Ratio(pa.lag, ours.sums.lag),
+      F4(conv.sums.lag), pa.torsion, F4(ours.sums.torsion), Ratio(pa.torsion, ours.sums.torsion),
+      F4(conv.sums.torsion));
+
+  // What-if: values the paper does not give, one at a time (the baseline is unchanged).
+  CsvTable w({"key", "value", "mode", "real", "ours_vs_A"});
+  std::string rows = fmt::format("| ours (baseline) | {} | {} | {} | {} |\n",
+                                 [&] {
+                                   std::string z;
+                                   for (double x : ours.zeta) z += F5(x) + " / ";
+                                   return z.substr(0, z.size() - 3);
+                                 }(),
+                                 Ratio(pa.torsion, ours.sums.torsion),
+                                 Ratio(pa.flap, ours.sums.flap), PctRange(ours));
+  std::string closest;
+  double closest_mean = ours.mean;
+  for (const WhatIf& wi : WhatIfs()) {
+    const Run& r = runs.at(std::string("whatif-") + wi.key);
+    if (!r.done) continue;
+    for (double x : wi.values) {
+      const Table1Values tv = Table1Of(r, x);
+      std::string z;
+      for (size_t i = 0; i < tv.zeta.size(); ++i) {
+        z += F5(tv.zeta[i]) + (i + 1 < tv.zeta.size() ? " / " : "");
+        w.AddRow({std::string(wi.key), x, std::string(kTable1[i].mode), tv.zeta[i], tv.diff[i]});
+      }
+      const std::string name = fmt::format("{} = {}", wi.key, FormatDouble(x));
+      rows += fmt::format("| {} ({}) | {} | {} | {} | {} |\n", name, wi.why, z,
+                          Ratio(pa.torsion, tv.sums.torsion), Ratio(pa.flap, tv.sums.flap),
+                          PctRange(tv));
+      if (tv.mean < closest_mean) {
+        closest_mean = tv.mean;
+        closest = name;
+      }
+    }
+  }
+  rep.Csv("table1_whatif.csv", w);
+  rep.md_ += fmt::format(
+      "**What if.** The values the paper does not give (docs/theory.md), changed one at a "
+      "time at the Table 1 point ({}); the baseline keeps ours:\n\n"
+      "| change | lag2 / flap1 / flap2 / torsion1 / torsion2 | torsion family, paper / ours | "
+      "flap family, paper / ours | ours vs (A) |\n| --- | --- | --- | --- | --- |\n{}\n",
+      v.BasisName(), rows);
+  rep.md_ += closest.empty()
+                 ? "None of these changes brings the table closer to the paper's column (A) on "
+                   "average.\n\n"
+                 : fmt::format("Of these, {} brings the table closest to the paper's column (A): "
+                               "mean difference {:.0f} % against {:.0f} % for ours.\n\n",
+                               closest, 100 * closest_mean, 100 * ours.mean);
+  rep.table1_closest_ = closest;
 }
 
 void WriteFigure1(Report& rep, const Run& v, const Run& vc) {
@@ -518,9 +708,8 @@ void WriteFigure1(Report& rep, const Run& v, const Run& vc) {
               .x = "psi_deg", .x_axis = {"azimuth ψ", "deg"},
               .y_axis = {"elastic torsion at the tip φ", "deg"}, .x_min = 0.0, .x_max = 360.0,
               .x_tic = 45.0, .zero_line = true};
-  ps.series.push_back({"uncoupled", {}, "2 uncoupled modes/dof",
-                       SeriesStyle::kLines});
-  ps.series.push_back({"coupled", {}, "6 coupled modes", SeriesStyle::kDashed});
+  ps.series.push_back({"uncoupled", {}, v.BasisName(), SeriesStyle::kLines});
+  ps.series.push_back({"coupled", {}, vc.BasisName(), SeriesStyle::kDashed});
   rep.Plot("fig01.csv", ps, "fig01");
   auto range = [](const std::vector<double>& x) {
     return std::make_pair(*std::min_element(x.begin(), x.end()),
@@ -532,14 +721,15 @@ void WriteFigure1(Report& rep, const Run& v, const Run& vc) {
   rep.Image("fig01", "Fig. 1");
   rep.md_ += fmt::format(
       "Our tip torsion lies between {:.3f} and {:.3f} deg with the paper's validation basis "
-      "(two uncoupled modes per degree of freedom), and between {:.3f} and {:.3f} deg with six "
-      "coupled modes. The paper shows its two programs' curves (GFEM and GG) agreeing "
+      "({}), and between {:.3f} and {:.3f} deg with {}. The paper shows its two programs' curves (GFEM and GG) agreeing "
       "closely; their values are not given in the text, so we cannot compare numbers. "
       "**Verdict: not comparable numerically** (shape only, from the printed figure).\n\n",
-      lo, hi, lo6, hi6);
-  rep.findings_.push_back({"Fig. 1", "GFEM and GG tip torsion agree closely at μ = 0.4.",
-                           fmt::format("tip torsion {:.2f} to {:.2f} deg (uncoupled basis).", lo, hi),
-                           "not comparable (no numbers in the paper's text)"});
+      lo, hi, v.BasisName(), lo6, hi6, vc.BasisName());
+  rep.findings_.push_back({"Fig. 1",
+                           {"GFEM and GG tip torsion agree closely at μ = 0.4.",
+                            fmt::format("tip torsion {:.2f} to {:.2f} deg.", lo, hi),
+                            "not comparable (no numbers in the paper's text)"},
+                           v.BasisName(), {}, ""});
 }
 
 void WriteFigure2(Report& rep, const std::map<std::string, Run>& runs) {
@@ -575,22 +765,48 @@ void WriteFigure2(Report& rep, const std::map<std::string, Run>& runs) {
       n, rows);
   const double solver = total[Phase::kSolver] / sum;
   const double aero = total[Phase::kAerodynamic] / sum;
+  // What the runs did per quasilinearization iteration, to explain the split.
+  long iterations = 0, fevals = 0, mevals = 0;
+  int coordinates = 0, samples = -1;
+  bool automatic = true;
+  for (const char* id : kFigureRuns)
+    for (const SweepPointResult& p : runs.at(id).result.points) {
+      for (const auto& it : p.result.response.history) {
+        ++iterations;
+        fevals += it.function_evaluations;
+        mevals += it.model_evaluations;
+      }
+      coordinates = static_cast<int>(p.result.basis_modes.size());
+      samples = p.input.solution.samples;
+      automatic = p.input.solution.jacobian == JacobianMethod::kAutomatic;
+    }
+  const double per_it = iterations ? 1.0 / static_cast<double>(iterations) : kNan;
+  const int states = 2 * coordinates;
+  const std::string tabulation =
+      samples > 0 ? fmt::format("B and f are tabulated at {} azimuths and interpolated", samples)
+                  : std::string("B and f are evaluated wherever the integrator asks");
+  const std::string verdict = CostVerdict(solver);
   rep.md_ += fmt::format(
       "**Paper:** the ODE overhead (advancing the solution once the system matrices are "
       "built) takes a minuscule share; the structural, inertia and aerodynamic terms "
       "dominate. **Ours:** the integrator, Floquet and quasilinearization bookkeeping take "
-      "{:.0f} % and the aerodynamic terms {:.0f} %. Our split differs by design: the implicit "
-      "operator evaluates linear and nonlinear structural terms together (one phase), the "
-      "Jacobians are exact (automatic differentiation), and B and f are tabulated at 64 "
-      "azimuths, so the model is evaluated 64 times per iteration while the integrator "
-      "takes thousands of steps through the 144-state single-pass system. **Verdict: {}.**"
+      "{:.0f} % and the aerodynamic terms {:.0f} %. Per quasilinearization iteration the "
+      "model was evaluated {:.0f} times on average while the integrator made {:.0f} "
+      "right-hand-side evaluations of the {}-state system and its {}x{} transition matrix "
+      "({} equations in the single pass): {}, and the Jacobians are {}; the implicit operator "
+      "evaluates linear and nonlinear structural terms together (one phase). **Verdict: {}.**"
       "\n\n",
-      100 * solver, 100 * aero, solver < 0.1 ? "reproduced" : "not reproduced");
+      100 * solver, 100 * aero, static_cast<double>(mevals) * per_it,
+      static_cast<double>(fevals) * per_it, states, states, states, states * states + states,
+      tabulation, automatic ? "exact (automatic differentiation)" : "finite differences",
+      verdict);
   rep.findings_.push_back(
-      {"Fig. 2", "the ODE overhead is a minuscule share of the CPU time.",
-       fmt::format("integrator, Floquet and bookkeeping: {:.0f} %; aerodynamic terms: {:.0f} %.",
-                   100 * solver, 100 * aero),
-       solver < 0.1 ? "reproduced" : "not reproduced (different cost structure, explained)"});
+      {"Fig. 2",
+       {"the ODE overhead is a minuscule share of the CPU time.",
+        fmt::format("integrator, Floquet and bookkeeping: {:.0f} %; aerodynamic terms: {:.0f} %.",
+                    100 * solver, 100 * aero),
+        verdict},
+       runs.at(kFigureRuns[0]).BasisName(), {}, ""});
 }
 
 void WriteFigure3(Report& rep, const std::map<std::string, Run>& runs) {
@@ -598,12 +814,7 @@ void WriteFigure3(Report& rep, const std::map<std::string, Run>& runs) {
   const Run& rf = runs.at("tolerance-soft");
   CsvTable t({"e_R", "min", "mean", "max", "iterations", "runs", "converged", "max_dzeta"});
   std::string rows;
-  struct Stat {
-    double mean;
-    int converged, runs;
-    double dzeta;
-  };
-  std::vector<Stat> stats;  // per tolerance, loosest first
+  std::vector<ToleranceStat> stats;  // per tolerance, loosest first
   for (double tol : kTolerances) {
     long mn = std::numeric_limits<long>::max(), mx = 0;
     double sum = 0;
@@ -633,14 +844,14 @@ void WriteFigure3(Report& rep, const std::map<std::string, Run>& runs) {
               static_cast<std::int64_t>(conv), dz});
     rows += fmt::format("| {} | {} | {:.0f} | {} | {} | {} of {} | {:.1e} |\n", FormatDouble(tol),
                         mn, mean, mx, its, conv, nruns, dz);
-    stats.push_back({mean, conv, nruns, dz});
+    stats.push_back({tol, mean, conv, nruns, dz});
   }
-  const Stat& loose = stats.front();
+  const ToleranceStat& loose = stats.front();
   const std::string loosest = fmt::format(
       "at e_R = {} {:.0f} evaluations per iteration against {:.0f} at {}, {} of {} runs "
       "converge, largest change of a real part {:.1e}",
-      FormatDouble(kTolerances.front()), loose.mean, stats.back().mean,
-      FormatDouble(kTolerances.back()), loose.converged, loose.runs, loose.dzeta);
+      FormatDouble(kTolerances.front()), loose.evaluations, stats.back().evaluations,
+      FormatDouble(kTolerances.back()), loose.converged, loose.runs, loose.max_dzeta);
   rep.Csv("fig03.csv", t);
   PlotSpec ps{.title = "Fig. 3: right-hand-side evaluations per quasilinearization iteration",
               .x = "e_R", .x_axis = {"relative error bound e_R (= e_A)", ""},
@@ -658,16 +869,28 @@ void WriteFigure3(Report& rep, const std::map<std::string, Run>& runs) {
       "real part against e_R = 1e-10 (point by point), taken from the last linearization when the iteration did not converge.\n\n| e_R | min | average | max | "
       "iterations | converged | max abs Δζ |\n| --- | --- | --- | --- | --- | --- | --- |\n{}\n",
       "0, 0.2, 0.3, 0.4, 0.5", kToleranceStudyIterations, rows);
-  rep.md_ +=
+  const ToleranceVerdictResult v = ToleranceVerdict(stats);
+  const double default_tolerance = SolutionOptions{}.tolerance;
+  std::string ours = v.falls ? "the count falls as e_R is relaxed, as in the paper"
+                             : "the count does not fall steadily as e_R is relaxed";
+  ours += fmt::format("; at e_R = {} {} of {} runs converge and the real parts move by up to "
+                      "{:.1e} per rev (we call that acceptable when most runs converge and "
+                      "|Δζ| ≤ {})",
+                      FormatDouble(loose.tolerance), loose.converged, loose.runs,
+                      loose.max_dzeta, kAcceptableDzeta);
+  ours += v.acceptable ? ", so the accuracy claim holds" : ", so the accuracy claim does not hold";
+  if (loose.converged < loose.runs)
+    ours += " (a loose tolerance lets the global error of the small modal coordinates exceed "
+            "the quasilinearization tolerance, and the iteration wanders: docs/solvers.md)";
+  rep.md_ += fmt::format(
       "**Paper:** the evaluations per iteration fall steeply as e_R is relaxed, and e_R = 1e-3 "
-      "gave acceptable accuracy in most cases. **Ours:** the count falls with e_R as in the "
-      "paper, but loose tolerances cost convergence: the global error of the small modal "
-      "coordinates then exceeds the quasilinearization tolerance, and the iteration wanders "
-      "(docs/solvers.md). That is why our default is e_R = 1e-10. **Verdict: partly "
-      "reproduced** (the trend, not the accuracy claim at 1e-3).\n\n";
-  rep.findings_.push_back({"Fig. 3", "evaluations fall as e_R grows; e_R = 1e-3 is acceptable.",
-                           loosest + ".",
-                           "partly reproduced"});
+      "gave acceptable accuracy in most cases. **Ours:** {}. Our default is e_R = {}. "
+      "**Verdict: {}.**\n\n",
+      ours, FormatDouble(default_tolerance), v.verdict);
+  rep.findings_.push_back({"Fig. 3",
+                           {"evaluations fall as e_R grows; e_R = 1e-3 is acceptable.",
+                            loosest + ".", v.verdict},
+                           runs.at("tolerance-stiff").BasisName(), {}, ""});
 }
 
 void WriteConvergence(Report& rep, const std::map<std::string, Run>& runs) {
@@ -730,53 +953,104 @@ void WriteConvergence(Report& rep, const std::map<std::string, Run>& runs) {
       ok, n, mn, mx, total_its, static_cast<double>(total_its) / n, loose_mn, loose_mx,
       loose_total,
       all ? "reproduced (convergence in every case; more iterations)" : "not reproduced");
-  rep.findings_.push_back(
-      {"Convergence", "all procedures converge, in 2-4 iterations.",
-       fmt::format("{} of {} converge, in {}-{} iterations.", ok, n, mn, mx),
-       all ? "reproduced (more iterations)" : "not reproduced"});
+  // The same procedures with the converged basis.
+  int cn = 0, cok = 0, cmn = 1 << 30, cmx = 0;
+  for (const char* id : kFamilies) {
+    const Run& r = runs.at(id + std::string(kConverged));
+    if (!r.done) continue;
+    for (double v : kOffsets) {
+      if (v == 0.0 && r.short_key() == "x_A") continue;  // the baseline once per blade
+      for (double mu : kProcedureMu) {
+        const SweepPointResult* p = r.At(v, mu);
+        if (!p) continue;
+        ++cn;
+        cok += p->result.ok();
+        cmn = std::min(cmn, p->result.response.iterations());
+        cmx = std::max(cmx, p->result.response.iterations());
+      }
+    }
+  }
+  const Claim paper_basis{"all procedures converge, in 2-4 iterations.",
+                          fmt::format("{} of {} converge, in {}-{} iterations.", ok, n, mn, mx),
+                          all ? "reproduced (more iterations)" : "not reproduced"};
+  const Claim converged{paper_basis.paper,
+                        fmt::format("{} of {} converge, in {}-{} iterations.", cok, cn, cmn, cmx),
+                        cok == cn ? "reproduced (more iterations)" : "not reproduced"};
+  const Run& c0 = runs.at(kFamilies[0] + std::string(kConverged));
+  rep.findings_.push_back({"Convergence", paper_basis, runs.at(kFamilies[0]).BasisName(),
+                           cn ? converged : Claim{}, cn ? c0.BasisName() : ""});
+  if (cn)
+    rep.md_ += fmt::format("With {}: {} of {} converge, in {} to {} iterations.\n\n",
+                           c0.BasisName(), cok, cn, cmn, cmx);
 }
 
-void WriteConclusions(Report& rep, const std::map<std::string, Run>& runs) {
-  auto done = [&](const char* id) { return runs.at(id).done; };
-  if (!done("stiff-x_I") || !done("soft-x_I") || !done("stiff-x_A") || !done("soft-x_A")) return;
-  const Run& si = runs.at("stiff-x_I");
-  const Run& sa = runs.at("stiff-x_A");
-  const Run& fi = runs.at("soft-x_I");
-  const Run& fa = runs.at("soft-x_A");
-  rep.md_ += "## The paper's conclusions\n\n";
-  auto add = [&](std::string item, std::string paper, std::string ours, std::string verdict) {
-    rep.findings_.push_back({item, paper, ours, verdict});
-    rep.md_ += fmt::format("- **{}.** *{}* {} **Verdict: {}.**\n", item, paper, ours, verdict);
-  };
+// The advance ratios of the figures where `a` is less damped than `b` (label `mode`).
+std::vector<double> MuWhereAbove(const Run& r, double va, double vb, const std::string& mode) {
+  std::vector<double> out;
+  for (double mu : FigureMu()) {
+    const double za = r.Zeta(va, mu, mode), zb = r.Zeta(vb, mu, mode);
+    if (std::isfinite(za) && std::isfinite(zb) && za > zb) out.push_back(mu);
+  }
+  return out;
+}
+std::string MuList(const std::vector<double>& mu) {
+  if (mu.empty()) return "none";
+  std::string s;
+  for (double m : mu) s += (s.empty() ? "" : ", ") + FormatDouble(m);
+  return s;
+}
+
+// The four families of one basis: stiff x_I, stiff x_A, soft x_I, soft x_A.
+struct Families {
+  const Run &si, &sa, &fi, &fa;
+  bool done() const { return si.done && sa.done && fi.done && fa.done; }
+  enum Which { kSi, kSa, kFi, kFa };
+  const Run& Get(Which w) const { return w == kSi ? si : w == kSa ? sa : w == kFi ? fi : fa; }
+};
+Families FamiliesOf(const std::map<std::string, Run>& runs, const std::string& suffix) {
+  return {runs.at("stiff-x_I" + suffix), runs.at("stiff-x_A" + suffix),
+          runs.at("soft-x_I" + suffix), runs.at("soft-x_A" + suffix)};
+}
+
+std::vector<std::pair<std::string, Claim>> ConclusionClaims(const Families& f) {
+  std::vector<std::pair<std::string, Claim>> out;
+  const Run &si = f.si, &sa = f.sa, &fi = f.fi, &fa = f.fa;
   {
     auto [mxp, onp] = si.MaxAndOnset(0.05, "lag1");
     auto [mx0, on0] = si.MaxAndOnset(0, "lag1");
     auto [b, n] = si.CountBelow(0.05, 0, "lag1");
-    add("Conclusion 1",
-        "Moving the CG ahead of the EA increases the blade stability and removes the lag "
-        "instability typical of stiff in-plane blades at high advance ratios.",
-        fmt::format("Stiff blade: largest ζ_L1 {} at x_I = 0 and {} at x_I = +0.05 c; the "
-                    "offset lowers ζ_L1 at {} of {} advance ratios (at low μ it reduces the lag "
-                    "damping).",
-                    F5(mx0), F5(mxp), b, n),
-        Verdict(mx0 > 0 && mxp < 0 && b == n, mxp < 0));
+    const std::vector<double> worse = MuWhereAbove(si, 0.05, 0, "lag1");
+    out.push_back(
+        {"Conclusion 1",
+         {"Moving the CG ahead of the EA increases the blade stability and removes the lag "
+          "instability typical of stiff in-plane blades at high advance ratios.",
+          fmt::format("Stiff blade: largest ζ_L1 {} at x_I = 0 and {} at x_I = +0.05 c; the "
+                      "offset lowers ζ_L1 at {} of {} advance ratios{}.",
+                      F5(mx0), F5(mxp), b, n,
+                      worse.empty() ? ""
+                                    : fmt::format(" (it raises it, less damping, at μ = {})",
+                                                  MuList(worse))),
+          Verdict(mx0 > 0 && mxp < 0 && b == n, mxp < 0)}});
   }
   {
     const double s5 = si.TipPeakToPeak(-0.05, 0.3) / si.TipPeakToPeak(0, 0.3);
     const double f9 = fi.TipPeakToPeak(-0.05, 0.4) / fi.TipPeakToPeak(0, 0.4);
     auto [ts, ons] = si.MaxAndOnset(-0.05, "torsion1");
     auto [tf, onf] = fi.MaxAndOnset(-0.05, "torsion1");
-    add("Conclusion 2",
-        "Moving the CG behind the EA sharply increases the torsional response of the blade and "
-        "can make both soft and stiff in-plane blades torsionally unstable.",
-        fmt::format("At x_I = -0.05 c the peak-to-peak tip torsion grows x{:.2f} (stiff, μ = 0.3) "
-                    "and x{:.2f} (soft, μ = 0.4); the largest ζ_T1 is {} (stiff) and {} (soft).",
-                    s5, f9, F5(ts), F5(tf)),
-        Verdict(s5 >= 1.5 && f9 >= 1.5 && ts > 0 && tf > 0, (s5 > 1.1 || f9 > 1.1) && (ts > 0 || tf > 0)));
+    out.push_back(
+        {"Conclusion 2",
+         {"Moving the CG behind the EA sharply increases the torsional response of the blade and "
+          "can make both soft and stiff in-plane blades torsionally unstable.",
+          fmt::format("At x_I = -0.05 c the peak-to-peak tip torsion grows x{:.2f} (stiff, μ = "
+                      "0.3) and x{:.2f} (soft, μ = 0.4); the largest ζ_T1 is {} (stiff) and {} "
+                      "(soft).",
+                      s5, f9, F5(ts), F5(tf)),
+          Verdict(s5 >= 1.5 && f9 >= 1.5 && ts > 0 && tf > 0,
+                  (s5 > 1.1 || f9 > 1.1) && (ts > 0 || tf > 0))}});
   }
   {
     // Same sign of effect: x_A = -0.05 vs x_I = +0.05 on stiff lag1 and soft torsion1 at
-    // every mu, and on the tip response.
+    // every mu.
     int agree = 0, cases = 0;
     for (double mu : FigureMu()) {
       const double l0 = si.Zeta(0, mu, "lag1");
@@ -790,38 +1064,158 @@ void WriteConclusions(Report& rep, const std::map<std::string, Run>& runs) {
         agree += (p[0] < 0) == (p[1] < 0);
       }
     }
-    add("Conclusion 3",
-        "The effect of moving the AC behind the EA is qualitatively the same as that of moving "
-        "the CG ahead of the EA.",
-        fmt::format("The change of ζ (stiff lag1, soft torsion1) from x_A = -0.05 c and from x_I = "
-                    "+0.05 c has the same sign at {} of {} (mode, μ) pairs; and x_A = +0.05 c "
-                    "behaves like x_I = -0.05 c (tip response x{:.2f} and x{:.2f} at μ = 0.4, "
-                    "soft).",
-                    agree, cases, fa.TipPeakToPeak(0.05, 0.4) / fa.TipPeakToPeak(0, 0.4),
-                    fi.TipPeakToPeak(-0.05, 0.4) / fi.TipPeakToPeak(0, 0.4)),
-        Verdict(agree == cases, agree * 4 >= cases * 3));
+    out.push_back(
+        {"Conclusion 3",
+         {"The effect of moving the AC behind the EA is qualitatively the same as that of moving "
+          "the CG ahead of the EA.",
+          fmt::format("The change of ζ (stiff lag1, soft torsion1) from x_A = -0.05 c and from "
+                      "x_I = +0.05 c has the same sign at {} of {} (mode, μ) pairs; and x_A = "
+                      "+0.05 c behaves like x_I = -0.05 c (tip response x{:.2f} and x{:.2f} at "
+                      "μ = 0.4, soft).",
+                      agree, cases, fa.TipPeakToPeak(0.05, 0.4) / fa.TipPeakToPeak(0, 0.4),
+                      fi.TipPeakToPeak(-0.05, 0.4) / fi.TipPeakToPeak(0, 0.4)),
+          Verdict(agree == cases, agree * 4 >= cases * 3)}});
   }
-  rep.md_ +=
-      "\n## Where we differ, and what might explain it\n\n"
-      "- **The damping scale (Table 1).** Our real parts differ from the paper's by 24 to 50 "
-      "%. The paper's flap1 damping exceeds what a rigid blade with γ = 5.5 can have on "
-      "average (γ/16), so Ref. 22's aerodynamic or inertial normalization differs from ours "
-      "(docs/theory.md). Torsion damping scales with 1/(m k_m²), and k_m is not given: we "
-      "chose k_m2 = 0.025 R; 0.0177 R brings torsion1 to -0.343 against the paper's -0.394.\n"
-      "- **Fig. 10's sign.** The paper's text says the AC *behind* the EA destabilizes "
-      "torsion; its own Conclusion 3 (AC behind acts like CG ahead, which stabilizes) and its "
-      "Fig. 12 text (AC ahead acts like CG behind, which destabilizes) say the opposite, and so "
-      "does classical pitch-flap flutter theory. We find AC ahead destabilizing, consistent "
-      "with Conclusion 3.\n"
-      "- **Near-neutral modes.** The soft blade's torsion with x_I = -0.05 c and the stiff "
-      "blade's first lag mode with x_I = 0 sit within 0.002 per rev of neutral at high μ: "
-      "whether they cross zero depends on details the paper does not give (k_m, C_d0, the "
-      "flat-plate area and the trim's H-force), so the onset advance ratios are not "
-      "reproducible to better than that.\n"
-      "- **CG ahead at low μ.** With x_I = +0.05 c our lag damping is lower than the "
-      "baseline's below μ ≈ 0.5 and higher only at μ = 0.5; the paper's figure shows (per its "
-      "text) a stabilizing effect; the values are not given in the text.\n"
-      "- **Cost structure (Fig. 2) and loose tolerances (Fig. 3)**: see those sections.\n\n";
+  return out;
+}
+
+// "Where we differ", every sentence about our numbers computed from the runs.
+void WriteDifferences(Report& rep, const std::map<std::string, Run>& runs) {
+  const Families p = FamiliesOf(runs, ""), c = FamiliesOf(runs, kConverged);
+  const std::string &bp = rep.paper_basis_, &bc = rep.converged_basis_;
+  rep.md_ += "\n## Where we differ, and what might explain it\n\n";
+  // Table 1.
+  const Run& v = runs.at("validation");
+  if (v.done) {
+    const Table1Values t = Table1Of(v);
+    const FamilySums pa = PaperTable1Sums();
+    rep.md_ += fmt::format(
+        "- **The damping scale (Table 1).** Our real parts differ from the paper's column (A) "
+        "by {}. By family, the paper's flap modes carry {} times our damping, its lag2 {} "
+        "times and its torsion modes {} times. Torsion damping scales as c²/k_m², two values "
+        "the paper does not give; {}\n",
+        PctRange(t), Ratio(pa.flap, t.sums.flap), Ratio(pa.lag, t.sums.lag),
+        Ratio(pa.torsion, t.sums.torsion),
+        rep.table1_closest_.empty()
+            ? "none of the what-if values of the Table 1 section brings the table closer."
+            : fmt::format("of the what-if values of the Table 1 section, {} brings it closest.",
+                          rep.table1_closest_));
+  }
+  if (p.done()) {
+    // Fig. 10's sign.
+    auto sign = [](const Families& f) {
+      const double ahead = f.fa.MaxAndOnset(0.05, "torsion1").first;
+      const double behind = f.fa.MaxAndOnset(-0.05, "torsion1").first;
+      return std::make_tuple(ahead, behind, ahead > behind ? "ahead of" : "behind");
+    };
+    auto [ah, be, which] = sign(p);
+    std::string s = fmt::format(
+        "- **Fig. 10's sign.** The paper's text says the AC *behind* the EA destabilizes "
+        "torsion; its own Conclusion 3 (AC behind acts like CG ahead, which stabilizes) and its "
+        "Fig. 12 text (AC ahead acts like CG behind, which destabilizes) say the opposite, and so "
+        "does classical pitch-flap flutter theory. We find the AC {} the EA the more "
+        "destabilizing: largest ζ_T1 of the soft blade {} at x_A = +0.05 c and {} at x_A = "
+        "-0.05 c ({})",
+        which, F5(ah), F5(be), bp);
+    if (c.done()) {
+      auto [ah2, be2, which2] = sign(c);
+      s += fmt::format("; {} and {} ({}: the AC {} the EA)", F5(ah2), F5(be2), bc, which2);
+    }
+    rep.md_ += s + ".\n";
+    // Near-neutral modes: the figures' modes whose largest real part is within the band.
+    std::string near;
+    struct Item {
+      Families::Which run;
+      double value;
+      const char* mode;
+    };
+    using F = Families;
+    const Item items[] = {{F::kSi, -0.05, "lag1"},     {F::kSi, 0, "lag1"},
+                          {F::kSi, 0.05, "lag1"},      {F::kSa, -0.05, "lag1"},
+                          {F::kSa, 0.05, "lag1"},      {F::kSi, -0.05, "torsion1"},
+                          {F::kFi, -0.05, "torsion1"}, {F::kFi, 0, "torsion1"},
+                          {F::kFi, 0.05, "torsion1"},  {F::kFa, -0.05, "torsion1"},
+                          {F::kFa, 0.05, "torsion1"}};
+    for (const Item& it : items) {
+      const Run& r = p.Get(it.run);
+      const double z = r.MaxAndOnset(it.value, it.mode).first;
+      const double zc = c.done() ? c.Get(it.run).MaxAndOnset(it.value, it.mode).first : kNan;
+      if (!(std::abs(z) < kNeutralBand) && !(std::abs(zc) < kNeutralBand)) continue;
+      near += fmt::format("{} blade, {}, {}: {} ({}), {} ({}); ", BladeName(r.id),
+                          OffsetTitle(r, it.value), it.mode, F5(z), bp, F5(zc), bc);
+    }
+    rep.md_ += near.empty()
+                   ? fmt::format("- **Near-neutral modes.** No mode of the figures has its "
+                                 "largest real part within {} per rev of neutral.\n",
+                                 kNeutralBand)
+                   : fmt::format(
+                         "- **Near-neutral modes.** Largest real part over μ ≤ 0.5 within {} "
+                         "per rev of neutral: {}whether these cross zero depends on the basis "
+                         "and on values the paper does not give (k_m, C_d0, the flat-plate "
+                         "area and the trim's H-force).\n",
+                         kNeutralBand, near);
+    // CG ahead at low mu.
+    const std::vector<double> worse = MuWhereAbove(p.si, 0.05, 0, "lag1");
+    std::string cg = fmt::format(
+        "- **CG ahead.** With x_I = +0.05 c the stiff blade's lag1 is less damped than the "
+        "baseline's at μ = {} ({})",
+        MuList(worse), bp);
+    if (c.done())
+      cg += fmt::format(", at μ = {} ({})", MuList(MuWhereAbove(c.si, 0.05, 0, "lag1")), bc);
+    rep.md_ += cg + "; the paper's text calls the offset stabilizing (its values are not given).\n";
+  }
+  // The basis.
+  std::string changed;
+  int compared = 0;
+  for (const Finding& f : rep.findings_) {
+    if (f.converged.verdict.empty()) continue;
+    ++compared;
+    if (f.converged.verdict != f.claim.verdict)
+      changed += fmt::format("{} ({} -> {}); ", f.item, f.claim.verdict, f.converged.verdict);
+  }
+  // The largest move of a figure's exponent from the paper's basis to the converged one.
+  double move = -1;
+  std::string where;
+  if (p.done() && c.done())
+    for (const Figure& f : Figures()) {
+      if (f.mode.empty()) continue;
+      const Run& a = runs.at(f.run);
+      const Run& b = runs.at(f.run + kConverged);
+      for (double x : kOffsets)
+        for (double mu : FigureMu()) {
+          const double d = std::abs(a.Zeta(x, mu, f.mode) - b.Zeta(x, mu, f.mode));
+          if (std::isfinite(d) && d > move) {
+            move = d;
+            where = fmt::format("{} blade, {}, {}, μ = {}: {} and {}", BladeName(a.id),
+                                OffsetTitle(a, x), f.mode, FormatDouble(mu),
+                                F5(a.Zeta(x, mu, f.mode)), F5(b.Zeta(x, mu, f.mode)));
+          }
+        }
+    }
+  if (compared)
+    rep.md_ += fmt::format(
+        "- **The basis.** {}(`rotoraero analyze CASE --convergence` shows the convergence at "
+        "one point). Of {} verdicts computed with both bases, {}\n",
+        move >= 0 ? fmt::format("From {} to {} the real parts of the figures' modes move by up "
+                                "to {:.4f} per rev ({}) ",
+                                bp, bc, move, where)
+                  : std::string(),
+        compared,
+        changed.empty() ? fmt::format("none changes with {}.", bc)
+                        : fmt::format("these change with {}: {}", bc,
+                                      changed.substr(0, changed.size() - 2) + "."));
+  rep.md_ += "- **Cost structure (Fig. 2) and loose tolerances (Fig. 3)**: see those sections.\n\n";
+}
+
+void WriteConclusions(Report& rep, const std::map<std::string, Run>& runs) {
+  const Families p = FamiliesOf(runs, ""), c = FamiliesOf(runs, kConverged);
+  if (!p.done()) return;
+  rep.md_ += "## The paper's conclusions\n\n";
+  const auto a = ConclusionClaims(p);
+  const auto b = c.done() ? ConclusionClaims(c) : std::vector<std::pair<std::string, Claim>>{};
+  for (size_t i = 0; i < a.size(); ++i)
+    rep.Add(a[i].first, a[i].second, p.si.BasisName(), i < b.size() ? &b[i].second : nullptr,
+            c.si.BasisName(), true);
 }
 
 }  // namespace
@@ -876,11 +1270,16 @@ PaperSummary RunPaper(const PaperOptions& opt) {
   std::map<std::string, Run> runs = AllRuns();
   Report rep(opt);
   rep.summary_.jobs = ResolveJobs(opt.jobs);
+  rep.paper_basis_ = fmt::format("{} coupled modes",
+                                 Baseline(BladeKind::kStiff, {kPaperBasis}).solution.modes);
+  rep.converged_basis_ =
+      fmt::format("{} coupled modes", Baseline(BladeKind::kStiff, {}).solution.modes);
 
   for (const auto& id : NeededRuns(opt.items)) {
     Run& r = runs.at(id);
     auto load = [&r](const std::vector<std::string>& overrides) {
       std::vector<std::string> sets = r.sets;
+      if (!r.converged_basis) sets.insert(sets.begin(), kPaperBasis);
       sets.insert(sets.end(), overrides.begin(), overrides.end());
       Case c = Baseline(r.blade, sets);
       if (r.tolerance_study) {
@@ -900,21 +1299,27 @@ PaperSummary RunPaper(const PaperOptions& opt) {
     rep.summary_.analyses += static_cast<int>(r.result.points.size());
     if (!r.tolerance_study) rep.summary_.failed += r.result.failed();
   }
-  for (const char* id : kFamilies) {
-    const Run& base = runs.at(BladeName(id) + "-baseline");
-    const Run& offsets = runs.at(std::string(id) + "-offsets");
-    Run& f = runs[id];
-    if (!base.done || !offsets.done) continue;
-    f = AssembleFamily(id, base, offsets);
-    rep.Csv(f.id + ".csv", SweepExponentTable(f.spec, f.result));
-    rep.Csv(f.id + "_tip.csv", SweepTipTable(f.spec, f.result));
-    rep.Csv(f.id + "_points.csv", SweepPointTable(f.spec, f.result));
-  }
+  for (const char* family : kFamilies)
+    for (const std::string suffix : {"", kConverged}) {
+      const std::string id = family + suffix;
+      const Run& base = runs.at(BladeName(family) + "-baseline" + suffix);
+      const Run& offsets = runs.at(std::string(family) + "-offsets" + suffix);
+      Run& f = runs[id];  // exists (not done) when not computed
+      if (!base.done || !offsets.done) continue;
+      f = AssembleFamily(family, base, offsets);
+      f.id = id;
+      f.converged_basis = base.converged_basis;
+      // Files: "stiff-x_I.csv" (the paper's basis), "stiff-x_I_converged.csv".
+      const std::string stem = std::string(family) + (suffix[0] ? "_converged" : "");
+      rep.Csv(stem + ".csv", SweepExponentTable(f.spec, f.result));
+      rep.Csv(stem + "_tip.csv", SweepTipTable(f.spec, f.result));
+      rep.Csv(stem + "_points.csv", SweepPointTable(f.spec, f.result));
+    }
 
   auto has = [&](const std::string& item) {
     return std::find(opt.items.begin(), opt.items.end(), item) != opt.items.end();
   };
-  if (has("table1")) WriteTable1(rep, runs.at("validation"));
+  if (has("table1")) WriteTable1(rep, runs);
   if (has("fig1")) WriteFigure1(rep, runs.at("validation"), runs.at("validation-coupled"));
   if (has("fig2")) WriteFigure2(rep, runs);
   if (has("fig3")) WriteFigure3(rep, runs);
@@ -930,37 +1335,68 @@ PaperSummary RunPaper(const PaperOptions& opt) {
     AddFindings(rep, runs, f);
   }
   WriteConclusions(rep, runs);
+  WriteDifferences(rep, runs);
 
   rep.summary_.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // Summary table first.
+  const std::string& paper_basis = rep.paper_basis_;
+  const std::string& converged_basis = rep.converged_basis_;
+  const int elements = static_cast<int>(Baseline(BladeKind::kStiff, {}).blade.nodes.size()) - 1;
+  std::string table = fmt::format(
+      "| item | the paper | ours, the paper's basis | verdict | ours, converged basis | verdict "
+      "|\n| --- | --- | --- | --- | --- | --- |\n");
+  for (const Finding& f : rep.findings_) {
+    const bool other = f.basis != paper_basis;
+    table += fmt::format("| {} | {} | {}{} | {} | {}{} | {} |\n", f.item, f.claim.paper,
+                         other ? "(" + f.basis + ") " : "", f.claim.ours, f.claim.verdict,
+                         f.converged.ours.empty() || f.converged_basis == converged_basis
+                             ? ""
+                             : "(" + f.converged_basis + ") ",
+                         f.converged.ours.empty() ? "-" : f.converged.ours,
+                         f.converged.verdict.empty() ? "-" : f.converged.verdict);
+    rep.summary_.verdicts.push_back({f.item, f.claim.verdict, f.claim.paper, f.converged.verdict});
+  }
+  const std::string rules =
+      "How the verdicts are decided: a statement about stability is *reproduced* when it holds "
+      "at every advance ratio of the figure (or, for an instability, when the real part "
+      "crosses zero), *partly* when it holds at some (or the predicted instability stays "
+      "within 0.005-0.01 per rev of neutral); a \"large\" or \"sharp\" increase of the tip "
+      "torsion is a peak-to-peak ratio of at least 1.5 (partly: above 1.1); Table 1 is "
+      "reproduced within the paper's own 11 % spread between its two programs (partly: 25 %). "
+      "Each stability item is computed twice: with the paper's basis and with the converged "
+      "default basis of `analyze` and `sweep`.\n\n";
   std::string head = fmt::format(
       "# Celi & Friedmann (1988) reproduced by rotoraero\n\n"
       "R. Celi and P. P. Friedmann, \"Rotor Blade Aeroelasticity in Forward Flight with an "
       "Implicit Aerodynamic Formulation\", AIAA Journal 26(12), 1988. Written by `rotoraero "
       "paper`: {} complete analyses (trim, quasilinearization, Floquet) in {:.1f} s on {} "
       "threads. The blades are the shipped baselines (`cases/stiff-inplane.toml`, "
-      "`cases/soft-inplane.toml`): five elements, six rotating coupled modes at the trim "
-      "collective, γ = 5.5, σ = 0.07, C_T = 0.005, propulsive trim. Values the paper does not "
-      "give (c/R, k_m, C_d0, flat-plate area) are our choices, listed in docs/theory.md. Every "
-      "number below is computed by this run; the paper's numbers are quoted as such.\n\n"
-      "## Summary: the paper's findings, and whether we reproduce them\n\n"
-      "How the verdicts are decided: a statement about stability is *reproduced* when it "
-      "holds at every advance ratio of the figure (or, for an instability, when the real part "
-      "crosses zero), *partly* when it holds at some (or the predicted instability stays within 0.005-0.01 per rev of neutral); a \"large\" or \"sharp\" increase of "
-      "the tip torsion is a peak-to-peak ratio of at least 1.5 (partly: above 1.1); Table 1 "
-      "is reproduced within the paper's own 11 % spread between its two programs (partly: "
-      "25 %).\n\n"
-      "| item | the paper | ours | verdict |\n| --- | --- | --- | --- |\n",
-      rep.summary_.analyses, rep.summary_.seconds, rep.summary_.jobs);
-  for (const Finding& f : rep.findings_) {
-    head += fmt::format("| {} | {} | {} | {} |\n", f.item, f.paper, f.ours, f.verdict);
-    rep.summary_.verdicts.push_back({f.item, f.verdict, f.paper});
-  }
-  head += "\n";
+      "`cases/soft-inplane.toml`): {} elements, the paper's basis ({}) and the converged one "
+      "({}) of rotating coupled modes at the trim collective, γ = 5.5, σ = 0.07, C_T = 0.005, "
+      "propulsive trim. Values the paper does not give (c/R, k_m, C_d0, flat-plate area) are "
+      "our choices, listed in docs/theory.md. Every number below is computed by this run; the "
+      "paper's numbers are quoted as such.\n\n"
+      "## Summary: the paper's findings, and whether we reproduce them\n\n{}{}\n",
+      rep.summary_.analyses, rep.summary_.seconds, rep.summary_.jobs, elements, paper_basis,
+      converged_basis, rules, table);
   if (rep.summary_.no_gnuplot)
     head += "*gnuplot was not found: the data and the plot scripts (.gp) are written, the "
             "images are not.*\n\n";
+  // SUMMARY.md: the table alone, with nothing that changes from run to run but the results
+  // (no times), for the README (tests/verification/baselines/SUMMARY.md).
+  WriteFileAtomic(opt.output / "SUMMARY.md",
+                  fmt::format("# Celi & Friedmann (1988) by rotoraero: summary\n\n"
+                              "Written by `rotoraero paper` (items: {}); the full report with "
+                              "every number is its REPORT.md. The paper's basis: {}; the "
+                              "converged basis: {}.\n\n{}{}\n",
+                              [&] {
+                                std::string l;
+                                for (const auto& i : opt.items) l += (l.empty() ? "" : ", ") + i;
+                                return l;
+                              }(),
+                              paper_basis, converged_basis, rules, table));
+  rep.summary_.files.push_back(opt.output / "SUMMARY.md");
   WriteFileAtomic(opt.output / "REPORT.md", head + rep.md_);
   rep.summary_.files.insert(rep.summary_.files.begin(), opt.output / "REPORT.md");
   return rep.summary_;

@@ -1,7 +1,9 @@
 // `rotoraero paper`: every result of Celi & Friedmann (AIAA J., 1988) recomputed from
 // the shipped baselines (compiled in), written as CSV data, gnuplot plots and
 // DIR/REPORT.md, which sets each table and figure beside the paper's stated finding and
-// says, with the numbers, whether we reproduce it.
+// says, with the numbers, whether we reproduce it: with the paper's six coupled modes
+// and, for every stability item, again with the converged default basis (blade/case.h).
+// DIR/SUMMARY.md is the summary table alone.
 #pragma once
 
 #include <filesystem>
@@ -36,9 +38,10 @@ struct PaperSummary {
   bool no_gnuplot = false;
   std::string plot_warning;
   std::vector<std::filesystem::path> files;  // REPORT.md first
-  // One line per finding of the report's summary: "Fig. 4", its verdict, the paper's words.
+  // One line per finding of the report's summary: "Fig. 4", its verdict with the paper's
+  // basis, the paper's words, and the verdict with the converged basis ("" not computed).
   struct Verdict {
-    std::string item, verdict, paper;
+    std::string item, verdict, paper, converged;
   };
   std::vector<Verdict> verdicts;
 };

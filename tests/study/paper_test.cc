@@ -1,9 +1,12 @@
-// `rotoraero paper`: the item list, and a small report written end to end.
+// `rotoraero paper`: the item list, the verdict rules on synthetic inputs, and a small
+// report written end to end.
 #include "study/paper.h"
+#include "study/paper_verdicts.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -39,13 +42,85 @@ TEST(PaperItemsTest, ParsesListsInReportOrder) {
 }
 
 TEST(PaperItemsTest, CountsTheAnalysesEachItemNeeds) {
-  EXPECT_EQ(PaperAnalysisCount({"table1"}), 1);
-  EXPECT_EQ(PaperAnalysisCount({"table1", "fig1"}), 2);
-  EXPECT_EQ(PaperAnalysisCount({"fig4", "fig5"}), 33);  // 3 offsets x 11 mu
-  EXPECT_EQ(PaperAnalysisCount({"fig10", "fig11", "fig12"}), 33);
-  EXPECT_EQ(PaperAnalysisCount({"fig3"}), 60);               // 2 blades x 6 e_R x 5 mu
-  EXPECT_EQ(PaperAnalysisCount({"fig4", "fig6"}), 11 + 22 + 22);  // one baseline per blade
-  EXPECT_EQ(PaperAnalysisCount(ParsePaperItems("")), 1 + 1 + 2 * (11 + 22 + 22) + 60);
+  // Table 1: the paper's basis, the converged basis, five what-if values.
+  EXPECT_EQ(PaperAnalysisCount({"table1"}), 1 + 1 + 5);
+  EXPECT_EQ(PaperAnalysisCount({"table1", "fig1"}), 8);
+  // 3 offsets x 11 mu, with the paper's basis and the converged one.
+  EXPECT_EQ(PaperAnalysisCount({"fig4", "fig5"}), 2 * 33);
+  EXPECT_EQ(PaperAnalysisCount({"fig10", "fig11", "fig12"}), 2 * 33);
+  EXPECT_EQ(PaperAnalysisCount({"fig3"}), 60);  // 2 blades x 6 e_R x 5 mu, paper's basis
+  EXPECT_EQ(PaperAnalysisCount({"fig4", "fig6"}), 2 * (11 + 22 + 22));  // one baseline per blade
+  EXPECT_EQ(PaperAnalysisCount({"fig2"}), 2 * (11 + 22 + 22));  // the paper's basis only
+  EXPECT_EQ(PaperAnalysisCount(ParsePaperItems("")), 8 + 2 * 2 * (11 + 22 + 22) + 60);
+}
+
+TEST(PaperVerdictTest, ThresholdsOfTheRules) {
+  EXPECT_EQ(Verdict(true, false), "reproduced");
+  EXPECT_EQ(Verdict(false, true), "partly reproduced");
+  EXPECT_EQ(Verdict(false, false), "not reproduced");
+  // An instability: positive, or within the band of neutral.
+  EXPECT_EQ(InstabilityVerdict(0.00048), "reproduced");
+  EXPECT_EQ(InstabilityVerdict(-0.0002), "partly reproduced");
+  EXPECT_EQ(InstabilityVerdict(-0.016), "not reproduced");
+  EXPECT_EQ(InstabilityVerdict(-0.016, 0.02), "partly reproduced");
+  EXPECT_EQ(InstabilityVerdict(std::nan("")), "not reproduced");
+  EXPECT_EQ(RatioVerdict(1.5), "reproduced");
+  EXPECT_EQ(RatioVerdict(1.2), "partly reproduced");
+  EXPECT_EQ(RatioVerdict(0.9), "not reproduced");
+  EXPECT_EQ(Table1Verdict(0.11), "reproduced");
+  EXPECT_EQ(Table1Verdict(0.2), "partly reproduced");
+  EXPECT_EQ(Table1Verdict(0.5), "not reproduced");
+  EXPECT_EQ(CostVerdict(0.05), "reproduced");
+  EXPECT_EQ(CostVerdict(0.6), "not reproduced");
+}
+
+TEST(PaperVerdictTest, ToleranceStudy) {
+  // Loosest first: evaluations fall as e_R is relaxed; the loosest converges mostly and
+  // moves the real parts by less than 1e-3.
+  std::vector<ToleranceStat> good = {{1e-3, 200, 9, 10, 5e-4}, {1e-6, 800, 10, 10, 1e-7},
+                                     {1e-10, 3000, 10, 10, 0}};
+  ToleranceVerdictResult v = ToleranceVerdict(good);
+  EXPECT_TRUE(v.falls);
+  EXPECT_TRUE(v.acceptable);
+  EXPECT_EQ(v.verdict, "reproduced");
+  // The trend alone.
+  std::vector<ToleranceStat> loose = good;
+  loose[0].converged = 3;
+  v = ToleranceVerdict(loose);
+  EXPECT_TRUE(v.falls);
+  EXPECT_FALSE(v.acceptable);
+  EXPECT_EQ(v.verdict, "partly reproduced");
+  loose[0].converged = 9;
+  loose[0].max_dzeta = 2e-3;
+  EXPECT_FALSE(ToleranceVerdict(loose).acceptable);
+  // A rise within 5 % is noise; a fall to less than half is needed.
+  std::vector<ToleranceStat> flat = {{1e-3, 441, 0, 10, 0.1}, {1e-5, 765, 0, 10, 1e-3},
+                                     {1e-6, 759, 3, 10, 6e-5}, {1e-10, 2644, 10, 10, 0}};
+  EXPECT_TRUE(ToleranceVerdict(flat).falls);
+  EXPECT_EQ(ToleranceVerdict(flat).verdict, "partly reproduced");
+  flat[0].evaluations = 1400;
+  EXPECT_FALSE(ToleranceVerdict(flat).falls);
+  // Neither: the count rises somewhere and the loosest fails.
+  std::vector<ToleranceStat> bad = {{1e-3, 900, 0, 10, 0.1}, {1e-10, 800, 10, 10, 0}};
+  v = ToleranceVerdict(bad);
+  EXPECT_FALSE(v.falls);
+  EXPECT_EQ(v.verdict, "not reproduced");
+  EXPECT_EQ(ToleranceVerdict({}).verdict, "not reproduced");
+}
+
+TEST(PaperVerdictTest, SurvivalAndFamilySums) {
+  EXPECT_EQ(Survival("reproduced", "reproduced"), "survives");
+  EXPECT_EQ(Survival("reproduced", "not reproduced"), "changes: reproduced -> not reproduced");
+  EXPECT_EQ(Survival("reproduced", ""), "");
+  FamilySums f = SumByFamily({{"flap1", -0.3}, {"flap2", -0.2}, {"lag2", -0.01},
+                              {"torsion1", -0.2}, {"torsion2", -0.1}, {"?", -5.0},
+                              {"torsion3", std::nan("")}});
+  EXPECT_DOUBLE_EQ(f.flap, -0.5);
+  EXPECT_DOUBLE_EQ(f.lag, -0.01);
+  EXPECT_DOUBLE_EQ(f.torsion, -0.1 - 0.2);
+  EXPECT_EQ(f.n_flap, 2);
+  EXPECT_EQ(f.n_lag, 1);
+  EXPECT_EQ(f.n_torsion, 2);
 }
 
 TEST(PaperTest, Table1AndFigure1Report) {
@@ -57,8 +132,8 @@ TEST(PaperTest, Table1AndFigure1Report) {
                              .jobs = 2,
                              .plots = false,
                              .on_point = [&](const std::string&, bool) { ++points; }});
-  EXPECT_EQ(s.analyses, 2);
-  EXPECT_EQ(points, 2);
+  EXPECT_EQ(s.analyses, 8);
+  EXPECT_EQ(points, 8);
   EXPECT_EQ(s.failed, 0);
   ASSERT_FALSE(s.files.empty());
   EXPECT_EQ(s.files.front(), dir / "REPORT.md");
@@ -68,10 +143,22 @@ TEST(PaperTest, Table1AndFigure1Report) {
   EXPECT_THAT(md, HasSubstr("-0.3819"));  // the paper's column (A), quoted
   EXPECT_THAT(md, HasSubstr("## Figure 1"));
   EXPECT_THAT(md, HasSubstr("| Table 1 |"));  // in the summary
+  // Both bases, the family sums and the what-if table, all computed.
+  EXPECT_THAT(md, HasSubstr("**With 12 coupled modes:**"));
+  EXPECT_THAT(md, HasSubstr("| torsion | -0.6169 |"));  // the paper's family sum, quoted
+  EXPECT_THAT(md, HasSubstr("| blade.chord = 0.0733"));
+  EXPECT_THAT(md, ::testing::Not(HasSubstr("γ/16")));
+  ASSERT_EQ(s.verdicts.size(), 2u);
+  EXPECT_EQ(s.verdicts[0].item, "Table 1");
+  EXPECT_FALSE(s.verdicts[0].converged.empty());
+  EXPECT_TRUE(s.verdicts[1].converged.empty());  // Fig. 1: no stability verdict
+  const std::string summary = Slurp(dir / "SUMMARY.md");
+  EXPECT_THAT(summary, HasSubstr("| Table 1 |"));
+  EXPECT_THAT(summary, ::testing::Not(HasSubstr(" s on ")));  // no times
 
   // table1.csv: every paper mode with our value beside the paper's.
   const std::string csv = Slurp(dir / "table1.csv");
-  EXPECT_THAT(csv, HasSubstr("mode,ours,paper_A,paper_B,ours_vs_A,ours_vs_B\n"));
+  EXPECT_THAT(csv, HasSubstr("mode,ours,paper_A,paper_B,ours_vs_A,ours_vs_B,ours_converged\n"));
   for (const char* m : {"lag2,", "flap1,", "flap2,", "torsion1,", "torsion2,"})
     EXPECT_THAT(csv, HasSubstr(std::string("\n") + m)) << m;
   EXPECT_TRUE(std::filesystem::exists(dir / "fig01.csv"));

@@ -1,0 +1,60 @@
+// The verdict rules of `rotoraero paper` (REPORT.md, "How the verdicts are decided"), as
+// functions of the computed numbers alone, so that each is unit-tested on synthetic
+// inputs (tests/study/paper_test.cc) and no verdict is fixed text.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace rotoraero {
+
+// "reproduced" if `full`, else "partly reproduced" if `part`, else "not reproduced".
+std::string Verdict(bool full, bool part);
+
+// A predicted instability: reproduced if the largest real part is positive, partly if
+// it comes within `band` of neutral.
+inline constexpr double kNeutralBand = 0.005;  // per rev
+std::string InstabilityVerdict(double max_zeta, double band = kNeutralBand);
+
+// A "large" or "sharp" increase of the tip torsion: peak-to-peak ratio >= 1.5,
+// partly > 1.1.
+std::string RatioVerdict(double ratio);
+
+// Table 1: largest relative difference from the paper's column (A); reproduced within
+// the paper's own 11 % spread between its two programs, partly within 25 %.
+std::string Table1Verdict(double worst_relative);
+
+// Fig. 2: the integrator and bookkeeping ("ODE overhead") take a minuscule share
+// (< 10 %) of the CPU time.
+std::string CostVerdict(double solver_share);
+
+// Fig. 3, one entry per tolerance e_R from the loosest to the tightest.
+struct ToleranceStat {
+  double tolerance;    // e_R
+  double evaluations;  // mean function evaluations per iteration
+  int converged, runs;
+  double max_dzeta;  // largest change of a real part against the tightest tolerance
+};
+struct ToleranceVerdictResult {
+  // The evaluations per iteration fall steeply as e_R is relaxed: the loosest needs at
+  // most half of the tightest's, and no step of relaxation raises them by over 5 %.
+  bool falls = false;
+  bool acceptable = false;  // the loosest: most runs converge, |dzeta| <= kAcceptableDzeta
+  std::string verdict;      // Verdict(falls && acceptable, falls || acceptable)
+};
+inline constexpr double kAcceptableDzeta = 1e-3;  // per rev
+ToleranceVerdictResult ToleranceVerdict(const std::vector<ToleranceStat>& loosest_first);
+
+// Whether a verdict survives the converged basis: "survives", "changes: A -> B", or ""
+// when there is no converged value.
+std::string Survival(const std::string& paper_basis, const std::string& converged);
+
+// Sums of the real parts by family ("flap1", "flap2" -> flap), of the labels given.
+struct FamilySums {
+  double flap = 0, lag = 0, torsion = 0;
+  int n_flap = 0, n_lag = 0, n_torsion = 0;
+};
+FamilySums SumByFamily(const std::vector<std::pair<std::string, double>>& label_zeta);
+
+}  // namespace rotoraero

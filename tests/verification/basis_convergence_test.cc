@@ -1,0 +1,52 @@
+// ctest-labels: verification slow
+// Basis convergence of the default basis (blade/case.h, solution.modes = 12) at the
+// stiff baseline's worst point, mu = 0.5: its least damped exponents against a much
+// larger modal basis. The reference would be the nodal model (every degree of freedom),
+// but a nodal analysis at mu = 0.5 does not finish in 10 minutes today (issue 11), so
+// the reference is the 18-mode basis; 13 to 20 modes agree with it to 7e-4 on these
+// modes (docs/user-guide.md, "Basis convergence").
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "blade/case_file.h"
+#include "solve/analysis.h"
+
+namespace rotoraero {
+namespace {
+
+// Real part of the least damped exponent labelled `label` (nan if none).
+double Zeta(const AnalysisResult& r, const std::string& label) {
+  double z = std::nan("");
+  for (const IdentifiedMode& m : r.modes)
+    if (m.label == label && !(m.zeta <= z)) z = m.zeta;
+  return z;
+}
+
+AnalysisResult AnalyzeStiff(const std::vector<std::string>& sets) {
+  const Case c =
+      LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml", sets);
+  return Analyze(c, BuildStructure(c), 0.5);
+}
+
+TEST(DefaultBasisTest, MatchesALargeBasisAtMu05) {
+  const AnalysisResult def = AnalyzeStiff({});
+  const AnalysisResult ref = AnalyzeStiff({"solution.modes=18"});
+  ASSERT_TRUE(def.ok()) << def.failure;
+  ASSERT_TRUE(ref.ok()) << ref.failure;
+  ASSERT_EQ(def.basis_modes.size(), 12u);  // the default
+  // Issue 9's check: lag1 and lag2 within 2e-3; and the other modes of the paper's basis.
+  for (const char* label : {"lag1", "lag2", "flap1", "flap2", "flap3", "torsion1", "torsion2"}) {
+    const double a = Zeta(def, label), b = Zeta(ref, label);
+    ASSERT_TRUE(std::isfinite(a) && std::isfinite(b)) << label;
+    EXPECT_NEAR(a, b, 2e-3) << label << ": 12 modes " << a << ", 18 modes " << b;
+  }
+  // Both stable at mu = 0.5 with a converged basis (with the paper's 6 modes lag1 is
+  // not: the truncation artefact the default avoids).
+  EXPECT_LT(Zeta(def, "lag1"), 0.0);
+  EXPECT_LT(Zeta(def, "lag2"), 0.0);
+}
+
+}  // namespace
+}  // namespace rotoraero
