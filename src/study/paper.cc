@@ -510,11 +510,12 @@ std::vector<Claim> FigureClaims(const Run& r, const Figure& f) {
       auto [mxp, onp] = r.MaxAndOnset(0.05, "torsion1");
       add("the first torsion mode is strongly destabilized by moving the AC behind the EA "
           "(x_A < 0) and becomes unstable for μ > 0.45.",
-          fmt::format("at x_A = -0.05 c the largest ζ_T1 is {} (≥ 0 from μ = {}); it is the "
-                      "AC *ahead* (x_A = +0.05 c) that destabilizes torsion: largest ζ_T1 {}, "
-                      "≥ 0 from μ = {}.",
+          fmt::format("at x_A = -0.05 c the largest ζ_T1 is {} (≥ 0 from μ = {}); at x_A = "
+                      "+0.05 c it is {} (≥ 0 from μ = {}): the AC {} the EA is the more "
+                      "destabilizing.",
                       F5(mxn), std::isfinite(onn) ? FormatDouble(onn) : "never", F5(mxp),
-                      std::isfinite(onp) ? FormatDouble(onp) : "never"),
+                      std::isfinite(onp) ? FormatDouble(onp) : "never",
+                      mxp > mxn ? "*ahead of*" : "behind"),
           Verdict(mxn > 0, mxn > r.MaxAndOnset(0, "torsion1").first));
       break;
     }
@@ -946,12 +947,12 @@ void WriteConvergence(Report& rep, const std::map<std::string, Run>& runs) {
       "**Paper:** quasilinearization converged in all cases, each in two to four iterations "
       "(160 in all, 3.3 on average). **Ours:** {} of {} converged, in {} to {} iterations "
       "({} in all, {:.1f} on average). Our count includes the last, confirming iteration, and "
-      "our stopping test (relative response change and exponent change below 1e-5) is "
+      "our stopping test (relative response change and exponent change below {}) is "
       "probably tighter than the paper's: stopping at the first iteration whose response "
       "changes by less than 1e-3 would take {} to {} iterations ({} in all). **Verdict: {}.**"
       "\n\n",
-      ok, n, mn, mx, total_its, static_cast<double>(total_its) / n, loose_mn, loose_mx,
-      loose_total,
+      ok, n, mn, mx, total_its, static_cast<double>(total_its) / n,
+      FormatDouble(SolutionOptions{}.ql_tolerance), loose_mn, loose_mx, loose_total,
       all ? "reproduced (convergence in every case; more iterations)" : "not reproduced");
   // The same procedures with the converged basis.
   int cn = 0, cok = 0, cmn = 1 << 30, cmx = 0;
