@@ -1,5 +1,6 @@
 #include "apps/commands.h"
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -19,6 +20,7 @@
 #include "io/progress.h"
 #include "io/table_writer.h"
 #include "io/sweep_spec.h"
+#include "model/blade_system.h"
 #include "solve/analysis.h"
 #include "study/paper.h"
 #include "study/sweep.h"
@@ -46,11 +48,109 @@ void AddCommon(CLI::App* cmd, CommonArgs* a) {
       ->capture_default_str();
 }
 
-Case LoadElasticCase(const CommonArgs& a) {
-  Case c = LoadCase(a.case_file, a.sets);
-  if (c.model.type != ModelType::kElasticBlade)
-    throw InputError(a.case_file, "model.type", "this command needs the elastic-blade model");
+// JSON text for the terminal: invalid UTF-8 (none should remain) replaced, not thrown.
+std::string JsonText(const nlohmann::json& j) {
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+// A floating option read with the number grammar of sweep ranges (io/sweep_spec.h),
+// so every command reads numbers alike: one finite decimal value in [lo, hi].
+CLI::Option* AddNumber(CLI::App* cmd, const std::string& flag, std::optional<double>* out,
+                       double lo, double hi, const std::string& help) {
+  const std::string name = flag.substr(0, flag.find(','));
+  return cmd
+      ->add_option_function<std::string>(
+          flag,
+          [=](const std::string& text) {
+            std::vector<double> v = ParseSweepValues(name, text);
+            if (v.size() != 1)
+              throw InputError(fmt::format("{} '{}': expected one number", name, text));
+            if (!(v[0] >= lo && v[0] <= hi))
+              throw InputError(fmt::format("{} '{}': must be in [{}, {}]", name, text, lo, hi));
+            *out = v[0];
+          },
+          help)
+      ->type_name("NUMBER");
+}
+
+// What a command does with a case, for the checks run as part of its validation.
+enum class Use { kModes, kTrim, kAnalysis };
+
+// The highest frequency (per rev) of the analysis basis at zero pitch: the last chosen
+// mode in modal coordinates, the mesh's highest in nodal ones.
+double HighestBasisFrequency(const Case& c, const Structure& s) {
+  if (c.solution.coordinates == Coordinates::kNodal) {
+    ModeSet all = ComputeModes(s.mesh, {.uncoupled = false, .theta = 0.0});
+    return all.modes.back().frequency;
+  }
+  return ChooseBasis(s, c.solution, 0.0).chosen.back().frequency;
+}
+
+// Classic RK4 is stable on the imaginary axis for |lambda h| <= 2 sqrt(2) (Hairer &
+// Wanner, Solving ODEs II, Sec. IV.2): the basis's highest frequency omega (per rev)
+// needs rk4_steps >= 2 pi omega / 2.83 per period.
+constexpr double kRk4ImaginaryLimit = 2.8284271247461903;
+
+// The checks of a case that need its models, run by LoadCase as part of validation so
+// they name the key's file and line before any work: the frequency targets reachable,
+// the structural eigenproblem sound, air for a trim, a flap frequency a trim accepts,
+// and a stable RK4 step. `structure` receives the elastic blade's model, built once.
+CaseCheck ModelCheck(Use use, std::optional<Structure>* structure = nullptr) {
+  return [use, structure](const Case& c) {
+    const bool rigid = c.model.type == ModelType::kRigidFlap;
+    if (use != Use::kModes) {
+      const char* key = rigid ? "model.lock_number" : "rotor.lock_number";
+      const double gamma = rigid ? c.model.lock_number : c.rotor.lock_number;
+      if (!(gamma > 0))
+        throw InputError("", key,
+                         "0 means no air: the modes command works without air, but trim and "
+                         "analyze need a Lock number > 0 (fixed-control analyses: issue 10)");
+      if (rigid && c.model.flap_frequency < 1.0)
+        throw InputError("", "model.flap_frequency",
+                         fmt::format("the rigid-flap trim needs a flap frequency >= 1 per rev "
+                                     "(a blade with a flap spring), got {}",
+                                     c.model.flap_frequency));
+    }
+    if (rigid) return;
+    Structure s = BuildStructure(c);
+    if (use != Use::kModes && c.solution.integrator == Integrator::kRk4) {
+      const double omega = HighestBasisFrequency(c, s);
+      const double step = 2 * kPi / c.solution.rk4_steps;
+      if (omega * step > kRk4ImaginaryLimit) {
+        const int needed = static_cast<int>(std::ceil(2 * kPi * omega / kRk4ImaginaryLimit));
+        throw InputError("", "solution.rk4_steps",
+                         fmt::format("{} steps per period are beyond RK4's stability limit "
+                                     "(|lambda h| <= 2.83) for the basis's highest frequency "
+                                     "{:.4g}/rev; use at least {}",
+                                     c.solution.rk4_steps, omega, needed));
+      }
+    }
+    if (structure) structure->emplace(std::move(s));
+  };
+}
+
+Case LoadElasticCase(const CommonArgs& a, Use use, std::optional<Structure>* s) {
+  Case c = LoadCase(a.case_file, a.sets, [&](const Case& k) {
+    if (k.model.type != ModelType::kElasticBlade)
+      throw InputError("", "model.type", "this command needs the elastic-blade model");
+    ModelCheck(use, s)(k);
+  });
   return c;
+}
+
+// Elements (in nodal coordinates) or dense degrees of freedom beyond which an analysis
+// takes minutes: the run is announced on stderr first.
+constexpr int kSlowNodalElements = 100;
+constexpr int kSlowDofs = 1200;
+
+void WarnSize(const Case& c, const Structure& s) {
+  const int dofs = s.mesh.num_dofs();
+  const int elements = static_cast<int>(c.blade.nodes.size()) - 1;
+  const bool nodal = c.solution.coordinates == Coordinates::kNodal;
+  if ((nodal && elements > kSlowNodalElements) || dofs > kSlowDofs)
+    std::cerr << fmt::format(
+        "rotoraero: warning: {} elements, {} degrees of freedom{}: this may take minutes\n",
+        elements, dofs, nodal ? " in nodal coordinates" : "");
 }
 
 void RegisterModes(CLI::App& app) {
@@ -62,20 +162,23 @@ void RegisterModes(CLI::App& app) {
   auto opt = std::make_shared<ModesReportOptions>();
   AddCommon(cmd, args.get());
   cmd->add_option("--count", opt->count, "Number of modes to print")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   cmd->add_flag("--uncoupled", opt->uncoupled,
                 "Uncoupled modes: flap, lag and torsion blocks solved separately");
-  cmd->add_option("--collective", opt->collective_deg, "Root pitch angle, degrees")
-      ->check(CLI::Range(-45.0, 45.0))
-      ->capture_default_str();
-  cmd->callback([args, opt]() {
-    Case c = LoadElasticCase(*args);
-    Structure s = BuildStructure(c);
+  auto collective = std::make_shared<std::optional<double>>();
+  AddNumber(cmd, "--collective", collective.get(), -45.0, 45.0, "Root pitch angle, degrees")
+      ->default_str(fmt::format("{}", opt->collective_deg));
+  cmd->callback([args, opt, collective]() {
+    if (*collective) opt->collective_deg = **collective;
+    std::optional<Structure> structure;
+    Case c = LoadElasticCase(*args, Use::kModes, &structure);
+    const Structure& s = *structure;
+    WarnSize(c, s);
     ModeSet set = ComputeModes(
         s.mesh, {.uncoupled = opt->uncoupled, .theta = opt->collective_deg * kDegToRad});
     if (args->format == "json")
-      std::cout << ModesJson(c.name, s, set, *opt).dump(2) << "\n";
+      std::cout << JsonText(ModesJson(c.name, s, set, *opt)) << "\n";
     else
       std::cout << ModesTable(c.name, s, set, *opt);
   });
@@ -87,20 +190,22 @@ void RegisterTrim(CLI::App& app) {
       "Propulsive trim (Friedmann & Kottapalli 1982): collective, cyclic, rotor angle of\n"
       "attack and uniform inflow for the case's C_T and flat-plate area at an advance ratio.");
   auto args = std::make_shared<CommonArgs>();
-  auto mu = std::make_shared<double>(-1.0);
+  auto mu = std::make_shared<std::optional<double>>();
   AddCommon(cmd, args.get());
-  cmd->add_option("--mu", *mu, "Advance ratio (default: the case's flight.mu)")
-      ->check(CLI::Range(0.0, 1.0));
+  AddNumber(cmd, "--mu", mu.get(), 0.0, 1.0, "Advance ratio (default: the case's flight.mu)");
   cmd->callback([args, mu]() {
-    Case c = LoadElasticCase(*args);
-    double m = *mu >= 0 ? *mu : c.flight.mu;
-    Structure s = BuildStructure(c);
-    TrimResult t = TrimCase(c, s, m);
+    std::optional<Structure> structure;
+    Case c = LoadElasticCase(*args, Use::kTrim, &structure);
+    double m = mu->value_or(c.flight.mu);
+    TrimResult t = TrimCase(c, *structure, m);
     if (args->format == "json")
-      std::cout << TrimJson(m, t).dump(2) << "\n";
+      std::cout << JsonText(TrimJson(m, t)) << "\n";
     else
       std::cout << TrimTable(c.name, m, t);
-    if (!t.converged) g_status = 1;
+    if (!t.converged) {
+      std::cerr << "rotoraero: trim did not converge: " << t.message << "\n";
+      g_status = 1;
+    }
   });
 }
 
@@ -111,31 +216,34 @@ void RegisterAnalyze(CLI::App& app) {
       "at one advance ratio (Celi & Friedmann 1988). Works for the elastic blade and for\n"
       "the textbook rigid flapping blade ([model] type = \"rigid-flap\").");
   auto args = std::make_shared<CommonArgs>();
-  auto mu = std::make_shared<double>(-1.0);
+  auto mu = std::make_shared<std::optional<double>>();
   auto out = std::make_shared<std::string>();
   AddCommon(cmd, args.get());
-  cmd->add_option("--mu", *mu, "Advance ratio (default: the case's flight.mu)")
-      ->check(CLI::Range(0.0, 1.0));
+  AddNumber(cmd, "--mu", mu.get(), 0.0, 1.0, "Advance ratio (default: the case's flight.mu)");
   cmd->add_option("--output", *out,
                   "Also write DIR/tip_response.csv, DIR/exponents.csv and DIR/analysis.json");
   cmd->callback([args, mu, out]() {
-    Case c = LoadCase(args->case_file, args->sets);
-    double m = *mu >= 0 ? *mu : c.flight.mu;
+    std::optional<Structure> structure;
+    Case c = LoadCase(args->case_file, args->sets, ModelCheck(Use::kAnalysis, &structure));
+    if (!out->empty()) CheckOutputDirectory(*out, "--output");
+    double m = mu->value_or(c.flight.mu);
     AnalysisResult r;
     if (c.model.type == ModelType::kRigidFlap) {
       r = AnalyzeRigidFlap(c, m);
     } else {
-      Structure s = BuildStructure(c);
-      r = Analyze(c, s, m);
+      WarnSize(c, *structure);
+      r = Analyze(c, *structure, m);
     }
     nlohmann::json j = AnalysisJson(c.name, r);
     if (args->format == "json")
-      std::cout << j.dump(2) << "\n";
+      std::cout << JsonText(j) << "\n";
     else
       std::cout << AnalysisTable(c.name, r);
     if (!out->empty()) {
+      FileSet files;  // all three files or none
       WriteAnalysisCsv(*out, r);
       WriteJson(std::filesystem::path(*out) / "analysis.json", j);
+      files.Commit();
     }
     if (!r.ok()) {
       std::cerr << "rotoraero: " << r.failure << "\n";
@@ -191,8 +299,8 @@ void RegisterSweep(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--output,-o", a->output, "Directory for results.csv, results.json, plots")
       ->required();
-  cmd->add_option("--tip-mu", a->tip_mu, "Advance ratio of the tip torsion plot (default: largest)")
-      ->check(CLI::Range(0.0, 1.0));
+  AddNumber(cmd, "--tip-mu", &a->tip_mu, 0.0, 1.0,
+            "Advance ratio of the tip torsion plot (default: largest)");
   cmd->add_flag("--no-plots", a->no_plots, "Write the data only");
   cmd->add_flag("--no-track", a->no_track,
                 "Label every point alone instead of tracking modes along mu");
@@ -200,11 +308,12 @@ void RegisterSweep(CLI::App& app) {
     SweepSpec spec = ParseSweepSpec(a->mu, a->vary);
     // Load the base case once first, so a bad file or --set is reported on its own.
     Case base = LoadCase(a->common.case_file, a->common.sets);
+    CheckOutputDirectory(a->output, "--output");
     auto load = [&](const std::vector<std::string>& overrides) {
       std::vector<std::string> sets = a->common.sets;
       sets.insert(sets.end(), overrides.begin(), overrides.end());
       try {
-        return LoadCase(a->common.case_file, sets);
+        return LoadCase(a->common.case_file, sets, ModelCheck(Use::kAnalysis));
       } catch (const InputError& e) {
         std::string point;
         for (const auto& o : overrides) point += (point.empty() ? "" : ", ") + o;
@@ -224,7 +333,7 @@ void RegisterSweep(CLI::App& app) {
     SweepOutput out = WriteSweepOutput(a->output, base.name, spec, r,
                                        {.plots = !a->no_plots, .tip_mu = a->tip_mu});
     if (a->common.format == "json") {
-      std::cout << SweepJson(base.name, spec, r).dump(2) << "\n";
+      std::cout << JsonText(SweepJson(base.name, spec, r)) << "\n";
       WarnPlots(out.no_gnuplot, out.plot_warning);
     } else {
       std::cout << fmt::format("Sweep of '{}': {} points on {} threads in {}, {} failed\n\n",
@@ -247,7 +356,14 @@ void RegisterPaper(CLI::App& app) {
   auto jobs = std::make_shared<int>(0);
   auto no_plots = std::make_shared<bool>(false);
   cmd->add_option("--only", *only, "Items to run, e.g. table1,fig4,fig5 (default: all)")
-      ->type_name("LIST");
+      ->type_name("LIST")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return v.find_first_not_of(" ,") == std::string::npos
+                       ? std::string("names no item (omit --only to run all)")
+                       : std::string();
+          },
+          "LIST"));
   cmd->add_option("--output,-o", *out, "Directory for REPORT.md, data and plots")
       ->capture_default_str();
   cmd->add_option("--jobs,-j", *jobs, "Threads (0: all cores)")
@@ -257,6 +373,7 @@ void RegisterPaper(CLI::App& app) {
   cmd->callback([=]() {
     PaperOptions opt{.output = *out, .items = ParsePaperItems(*only), .jobs = *jobs,
                      .plots = !*no_plots};
+    CheckOutputDirectory(*out, "--output");
     Progress progress(PaperAnalysisCount(opt.items), "analyses");
     opt.on_point = [&](const std::string& label, bool ok) {
       if (!ok) progress.Print("  " + label + " failed");

@@ -83,9 +83,12 @@ InflowSolution SolveGlauertInflow(double thrust_coefficient, double mu, double a
                      "state) at C_T = " + Num(thrust_coefficient) + ", mu = " + Num(mu) +
                      ", alpha_R = " + Num(alpha_R) + " rad; it does not apply there");
   }
-  // 0 < lambda_i <= C_T / (2 mu) brackets the root.
+  // 0 < lambda_i <= C_T / (2 mu) brackets the root; so does lambda_i <= max(2 |m|,
+  // sqrt(C_T)) (if lambda_i >= 2 |m| then |lambda| >= lambda_i / 2), which keeps the
+  // bracket, and the tolerance scaled by it, finite as mu -> 0.
   double lo = -p.m;
-  double hi = -p.m + thrust_coefficient / (2.0 * mu);
+  double hi = -p.m + std::min(thrust_coefficient / (2.0 * mu),
+                              std::max(2.0 * std::abs(p.m), std::sqrt(thrust_coefficient)));
   const double scale = std::max({thrust_coefficient, std::abs(lo), std::abs(hi), 1e-300});
   double x = hi;
   for (int it = 1; it <= 200; ++it) {

@@ -48,6 +48,65 @@ bool IsUnitGrid(const std::vector<double>& x) {
   return true;
 }
 
+// Valid UTF-8 (RFC 3629: no overlong forms, no surrogates, at most U+10FFFF).
+bool IsUtf8(std::string_view s) {
+  size_t i = 0;
+  while (i < s.size()) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    int n = 0;
+    unsigned lo = 0x80, hi = 0xBF;
+    if (c < 0x80) n = 0;
+    else if (c >= 0xC2 && c <= 0xDF) n = 1;
+    else if (c == 0xE0) n = 2, lo = 0xA0;
+    else if (c >= 0xE1 && c <= 0xEF) n = 2, hi = c == 0xED ? 0x9F : 0xBF;
+    else if (c == 0xF0) n = 3, lo = 0x90;
+    else if (c >= 0xF1 && c <= 0xF3) n = 3;
+    else if (c == 0xF4) n = 3, hi = 0x8F;
+    else return false;
+    if (n > 0 && i + n >= s.size()) return false;  // truncated sequence
+    for (int k = 1; k <= n; ++k) {
+      const unsigned char d = static_cast<unsigned char>(s[i + k]);
+      if (d < (k == 1 ? lo : 0x80) || d > (k == 1 ? hi : 0xBF)) return false;
+    }
+    i += n + 1;
+  }
+  return true;
+}
+
+bool HasControl(std::string_view s) {
+  return std::any_of(s.begin(), s.end(), [](char ch) {
+    return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f;
+  });
+}
+
+// `s` with every byte that is not part of valid UTF-8, and every control character,
+// replaced by '?' (for names taken from file names).
+std::string Printable(std::string_view s) {
+  std::string out;
+  for (size_t i = 0; i < s.size();) {
+    size_t n = 1;
+    while (n <= 4 && i + n <= s.size() && !IsUtf8(s.substr(i, n))) ++n;
+    if (n > 4 || i + n > s.size() || HasControl(s.substr(i, n))) {
+      out += '?';
+      ++i;
+    } else {
+      out += s.substr(i, n);
+      i += n;
+    }
+  }
+  return out;
+}
+
+// Bounds of the elastic blade beyond which its finite-element eigenproblem is not
+// meaningful in double precision (docs/case-file.md, "Bounds of the blade").
+constexpr double kMinMass = 1e-3;               // m / m0
+constexpr double kMaxMass = 1e3;
+constexpr double kMaxStiffness = 1e6;           // EI, GJ / (m0 Omega^2 R^4)
+constexpr double kMaxTarget = 100.0;            // per rev
+constexpr double kMinElementLength = 1e-4;      // fraction of the blade length
+constexpr int kMaxElements = 1000;
+constexpr double kMaxStiffnessRatio = 1e12;     // beta_b, beta_t of the docs
+
 // An interval, possibly unbounded above, with an optional unit for messages.
 struct Range {
   double lo = -kInf;
@@ -130,10 +189,10 @@ void CheckFields(const Case& c, const Checker& k) {
   k.Check("model.flap_frequency", c.model.flap_frequency, Above(0, "per rev"));
 
   const BladeProperties& b = c.blade;
-  k.Check("blade.mass", b.mass, Above(0));
-  k.Check("blade.EI_flap", b.EI_flap, AtLeast(0));
-  k.Check("blade.EI_lag", b.EI_lag, AtLeast(0));
-  k.Check("blade.GJ", b.GJ, AtLeast(0));
+  k.Check("blade.mass", b.mass, Closed(kMinMass, kMaxMass));
+  k.Check("blade.EI_flap", b.EI_flap, Closed(0, kMaxStiffness));
+  k.Check("blade.EI_lag", b.EI_lag, Closed(0, kMaxStiffness));
+  k.Check("blade.GJ", b.GJ, Closed(0, kMaxStiffness));
   k.Check("blade.km1", b.km1, Closed(0, 0.5));
   k.Check("blade.km2", b.km2, Closed(0, 0.5));
   k.Check("blade.x_I", b.x_I, Closed(-0.5, 0.5, "chords"));
@@ -146,8 +205,20 @@ void CheckFields(const Case& c, const Checker& k) {
     k.Fail("blade.nodes",
            "must be strictly increasing from 0 to 1 with at least 2 entries, got " + List(b.nodes));
   }
+  if (b.nodes.size() > kMaxElements + 1) {
+    k.Fail("blade.nodes", fmt::format("must have at most {} elements ({} nodes), got {} nodes",
+                                      kMaxElements, kMaxElements + 1, b.nodes.size()));
+  }
+  for (size_t i = 1; i < b.nodes.size(); ++i) {
+    if (b.nodes[i] - b.nodes[i - 1] < kMinElementLength) {
+      k.Fail("blade.nodes",
+             fmt::format("elements must be at least {} of the blade long, got {} between {} and {}",
+                         kMinElementLength, b.nodes[i] - b.nodes[i - 1], b.nodes[i - 1],
+                         b.nodes[i]));
+    }
+  }
   for (const TargetLink& l : kTargetLinks) {
-    if (auto f = b.targets.*l.frequency) k.Check(l.target, *f, Above(0, "per rev"));
+    if (auto f = b.targets.*l.frequency) k.Check(l.target, *f, LeftOpen(0, kMaxTarget, "per rev"));
   }
 
   const RotorProperties& r = c.rotor;
@@ -178,6 +249,47 @@ void CheckFields(const Case& c, const Checker& k) {
   k.Check("trim.max_iterations", c.trim.max_iterations, AtLeast(1));
 }
 
+double Max(const Distribution& d) { return *std::max_element(d.f().begin(), d.f().end()); }
+double Min(const Distribution& d) { return *std::min_element(d.f().begin(), d.f().end()); }
+
+// The stiffness of the shortest element against its inertia, bounded from above over
+// the span (max stiffness, min mass and inertia): beta_b = EI / (m L^4) and
+// beta_t = GJ / (m (km1^2 + km2^2) L^2) are, within a factor of order 100, the squares of
+// the element's highest frequencies. A stiffness solved from a target is checked by the
+// eigenproblem itself (fem/modes.h).
+void CheckStiffnessRatios(const BladeProperties& b, const Checker& k) {
+  double length = 1.0;
+  for (size_t i = 1; i < b.nodes.size(); ++i) length = std::min(length, b.nodes[i] - b.nodes[i - 1]);
+  const double mass = Min(b.mass);
+  // km1^2 + km2^2 >= (km1 + km2)^2 / 2, and km1 + km2 is linear between the breakpoints.
+  std::vector<double> xs = b.km1.x();
+  xs.insert(xs.end(), b.km2.x().begin(), b.km2.x().end());
+  double inertia = kInf;
+  for (double x : xs) inertia = std::min(inertia, 0.5 * std::pow(b.km1(x) + b.km2(x), 2));
+  struct Ratio {
+    const char* key;
+    const Distribution& stiffness;
+    bool targeted;
+    double per_stiffness;  // beta / stiffness
+  } ratios[] = {
+      {"blade.EI_flap", b.EI_flap, b.targets.flap1.has_value(), 1.0 / (mass * std::pow(length, 4))},
+      {"blade.EI_lag", b.EI_lag, b.targets.lag1.has_value(), 1.0 / (mass * std::pow(length, 4))},
+      {"blade.GJ", b.GJ, b.targets.torsion1.has_value(),
+       1.0 / (mass * inertia * length * length)},
+  };
+  for (const Ratio& r : ratios) {
+    if (r.targeted) continue;
+    const double beta = Max(r.stiffness) * r.per_stiffness;
+    if (beta > kMaxStiffnessRatio) {
+      k.Fail(r.key, fmt::format("too stiff for the mass, inertia and shortest element "
+                                "({:.3g} of the blade): stiffness / inertia ratio {:.3g} > {:.0e} "
+                                "(docs/case-file.md, bounds of the blade); use a lower "
+                                "stiffness, fewer elements or more inertia",
+                                length, beta, kMaxStiffnessRatio));
+    }
+  }
+}
+
 // Rules between fields of the elastic-blade model.
 void CheckElasticBlade(const Case& c, const Checker& k) {
   const BladeProperties& b = c.blade;
@@ -191,6 +303,7 @@ void CheckElasticBlade(const Case& c, const Checker& k) {
                               ", so torsion has no inertia; km2 must be > 0 there");
     }
   }
+  CheckStiffnessRatios(b, k);
   const SolutionOptions& s = c.solution;
   if (s.coordinates != Coordinates::kModal) return;
   int elements = static_cast<int>(b.nodes.size()) - 1;
@@ -572,6 +685,7 @@ void ApplyOverride(const Reader& r, toml::table& root, const std::string& text) 
   if (!f) {
     throw InputError(kOverrideSource, key, "override '" + text + "': " + UnknownKeyMessage(key));
   }
+  if (!IsUtf8(value)) throw InputError(kOverrideSource, key, "the value is not valid UTF-8");
   toml::table doc;
   try {
     doc = toml::parse("v = " + value, std::string_view(kOverrideSource));
@@ -619,7 +733,7 @@ Locator NodeLocator(const Reader& r, const toml::table& root) {
 }  // namespace
 
 Case ParseCase(std::string_view toml_text, const std::string& source_name,
-               const std::vector<std::string>& overrides) {
+               const std::vector<std::string>& overrides, const CaseCheck& check) {
   std::string source = source_name.empty() ? "<text>" : source_name;
   toml::table root;
   try {
@@ -633,13 +747,15 @@ Case ParseCase(std::string_view toml_text, const std::string& source_name,
 
   Case c;
   c.source = source_name;
-  c.name = std::filesystem::path(source_name).stem().string();
+  c.name = Printable(std::filesystem::path(source_name).stem().string());
   if (c.name.empty()) c.name = "case";
   std::set<std::string> given;
   Walk(reader, root, "", c, given);
 
   Checker checker(NodeLocator(reader, root));
   if (c.name.empty()) checker.Fail("case.name", "must not be empty");
+  if (!IsUtf8(c.name)) checker.Fail("case.name", "must be valid UTF-8");
+  if (HasControl(c.name)) checker.Fail("case.name", "must not contain control characters");
   for (const TargetLink& l : kTargetLinks) {
     bool targeted = (c.blade.targets.*l.frequency).has_value();
     bool direct = given.count(l.stiffness) > 0;
@@ -654,10 +770,19 @@ Case ParseCase(std::string_view toml_text, const std::string& source_name,
     }
   }
   Validate(c, checker);
+  if (check) {
+    try {
+      check(c);
+    } catch (const InputError& e) {
+      if (!e.where().empty() || e.key().empty()) throw;
+      checker.Fail(e.key(), e.message());
+    }
+  }
   return c;
 }
 
-Case LoadCase(const std::string& path, const std::vector<std::string>& overrides) {
+Case LoadCase(const std::string& path, const std::vector<std::string>& overrides,
+              const CaseCheck& check) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
     throw InputError(path, "", "cannot read the case file: no such file");
@@ -669,7 +794,7 @@ Case LoadCase(const std::string& path, const std::vector<std::string>& overrides
   std::ostringstream text;
   text << in.rdbuf();
   if (!in) throw InputError(path, "", "cannot read the case file");
-  return ParseCase(text.str(), path, overrides);
+  return ParseCase(text.str(), path, overrides, check);
 }
 
 void ValidateCase(const Case& c) {

@@ -1,6 +1,7 @@
 // Reading and validating TOML case files (format: docs/case-file.md).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -9,15 +10,24 @@
 
 namespace rotoraero {
 
+// A check of a validated case beyond its ranges, by a later layer (e.g. that its
+// frequency targets can be reached, apps/commands.cc): it throws InputError with an
+// empty `where` and the dotted key to blame, and LoadCase reports it at that key's file
+// and line (or --set), as its own errors.
+using CaseCheck = std::function<void(const Case&)>;
+
 // Reads the TOML case file at `path`, applies `overrides` ("section.key=value", the
-// value in TOML syntax; enum and string values may be unquoted) and validates the
-// result. Throws InputError ("file:line" or "--set", dotted key, message) on any problem.
-Case LoadCase(const std::string& path, const std::vector<std::string>& overrides = {});
+// value in TOML syntax; enum and string values may be unquoted), validates the result
+// and runs `check` if given. Throws InputError ("file:line" or "--set", dotted key,
+// message) on any problem. A name taken from the file's stem has its invalid UTF-8 and
+// control characters replaced by '?'; a name given in [case] must have none.
+Case LoadCase(const std::string& path, const std::vector<std::string>& overrides = {},
+              const CaseCheck& check = nullptr);
 
 // As LoadCase, from text; `source_name` names the text in messages and gives the
 // default case name (its stem).
 Case ParseCase(std::string_view toml_text, const std::string& source_name,
-               const std::vector<std::string>& overrides = {});
+               const std::vector<std::string>& overrides = {}, const CaseCheck& check = nullptr);
 
 // Checks ranges and consistency of an already-built Case; throws InputError. It cannot
 // tell a stiffness left at its default from one given as 0, so the "given or targeted"

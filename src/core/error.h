@@ -1,7 +1,9 @@
 // Error types shared by every layer of rotoraero.
 //
 // - InputError: bad user input found at validation time (case file, command line).
-//   The CLI prints what() on one line and exits with status 2, writing nothing.
+//   The CLI prints what() on one line and exits with status 2, writing nothing. A
+//   numerical failure of a model built from valid input (e.g. an eigenproblem that
+//   loses definiteness) is reported the same way, naming the keys to change.
 // - ROTORAERO_ASSERT: programming errors (aborts).
 // - Non-convergence is not an exception: solvers return a report (see solve/).
 #pragma once
@@ -18,11 +20,15 @@ class InputError : public std::runtime_error {
  public:
   // `where` is "file" or "file:line"; `key` the dotted key ("blade.x_I").
   InputError(const std::string& where, const std::string& key, const std::string& message)
-      : std::runtime_error(Format(where, key, message)), where_(where), key_(key) {}
-  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+      : std::runtime_error(Format(where, key, message)),
+        where_(where), key_(key), message_(message) {}
+  explicit InputError(const std::string& message)
+      : std::runtime_error(message), message_(message) {}
 
   const std::string& where() const { return where_; }
   const std::string& key() const { return key_; }
+  // The message without "where: 'key': ".
+  const std::string& message() const { return message_; }
 
  private:
   static std::string Format(const std::string& where, const std::string& key,
@@ -34,6 +40,7 @@ class InputError : public std::runtime_error {
   }
   std::string where_;
   std::string key_;
+  std::string message_;
 };
 
 [[noreturn]] inline void AssertFail(const char* expr, const char* file, int line) {

@@ -5,11 +5,19 @@
 #include <cmath>
 #include <map>
 
+#include <fmt/format.h>
+
 #include "core/error.h"
 
 namespace rotoraero {
 
 namespace {
+
+constexpr const char* kIllConditionedKey = "blade";
+constexpr const char* kIllConditionedHint =
+    "the blade's properties are too ill-conditioned for double precision; bring the "
+    "stiffness, mass and inertia (blade.EI_flap, EI_lag, GJ, mass, km1, km2) and the element "
+    "lengths (blade.nodes) closer together";
 
 const char* TypeName(DofType t) {
   switch (t) {
@@ -31,8 +39,14 @@ std::vector<Mode> Solve(const Mesh& mesh, const LinearOperators& ops,
   // Symmetrize against round-off before the symmetric solver.
   k = 0.5 * (k + k.transpose()).eval();
   m = 0.5 * (m + m.transpose()).eval();
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(k, m);
-  ROTORAERO_ASSERT(es.info() == Eigen::Success);
+  SymmetricDefiniteSolver es = SolveSymmetricDefinite(k, m, true, kIllConditionedKey);
+  const double largest = es.eigenvalues().cwiseAbs().maxCoeff();
+  if (n > 0 && es.eigenvalues()(0) < -kNegativeOmegaSqTolerance * largest) {
+    throw InputError("", kIllConditionedKey,
+                     fmt::format("the structural eigenproblem gives omega^2 = {:.4g} < 0 (largest "
+                                 "|omega^2| {:.4g}): {}",
+                                 es.eigenvalues()(0), largest, kIllConditionedHint));
+  }
   std::vector<Mode> out;
   for (int i = 0; i < n; ++i) {
     Mode mode;
@@ -51,6 +65,29 @@ std::vector<Mode> Solve(const Mesh& mesh, const LinearOperators& ops,
 }
 
 }  // namespace
+
+SymmetricDefiniteSolver SolveSymmetricDefinite(const Eigen::MatrixXd& k, const Eigen::MatrixXd& m,
+                                               bool vectors, const std::string& key) {
+  if (!k.allFinite() || !m.allFinite()) {
+    throw InputError("", key,
+                     std::string("the stiffness or mass matrix is not finite: ") +
+                         kIllConditionedHint);
+  }
+  SymmetricDefiniteSolver es;
+  es.compute(k, m, vectors ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
+  if (es.info() != Eigen::Success) {
+    throw InputError("", key,
+                     std::string("the mass matrix is not positive definite in double "
+                                 "precision (the eigenproblem failed): ") +
+                         kIllConditionedHint);
+  }
+  if (!es.eigenvalues().allFinite() || (vectors && !es.eigenvectors().allFinite())) {
+    throw InputError("", key,
+                     std::string("the eigenproblem gave non-finite values: ") +
+                         kIllConditionedHint);
+  }
+  return es;
+}
 
 void Classify(const Mesh& mesh, const Eigen::MatrixXd& stiffness, Mode* mode) {
   double e[3] = {0, 0, 0};

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 
 #include "fem/linear_operator.h"
 #include "fem/mesh.h"
@@ -17,7 +18,8 @@ namespace rotoraero {
 struct Mode {
   std::string label;  // "flap1", "lag2", "torsion1", ...
   std::string type;   // "flap", "lag", "torsion"
-  double frequency;   // per rev; negative if omega^2 < 0 (divergent), sqrt(|omega^2|)
+  double frequency;   // per rev; sqrt(|omega^2|), negative if omega^2 < 0 (round-off only:
+                      // ComputeModes refuses an omega^2 below -kNegativeOmegaSqTolerance)
   double omega_sq;
   // Strain-energy fractions U_type / sum(U_type) with the diagonal blocks of K (sum to 1).
   double energy_flap, energy_lag, energy_torsion;
@@ -34,7 +36,23 @@ struct ModeSet {
   LinearOperators operators;
 };
 
+// Throws InputError (key "blade") when the eigenproblem fails numerically (mass matrix
+// not positive definite, a non-finite result, or an omega^2 below
+// -kNegativeOmegaSqTolerance times the largest |omega^2|): the blade's properties are
+// too ill-conditioned for double precision, and its output would not be frequencies.
 ModeSet ComputeModes(const Mesh& mesh, const ModesOptions& options);
+
+// Relative tolerance of a negative omega^2 (round-off of a zero frequency, e.g. the
+// lag mode of a spinning string).
+inline constexpr double kNegativeOmegaSqTolerance = 1e-9;
+
+using SymmetricDefiniteSolver = Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>;
+
+// K x = lambda M x with K symmetric and M symmetric positive definite (ascending
+// eigenvalues). Throws InputError naming `key` if M is not positive definite or a
+// matrix or result is not finite.
+SymmetricDefiniteSolver SolveSymmetricDefinite(const Eigen::MatrixXd& k, const Eigen::MatrixXd& m,
+                                               bool vectors, const std::string& key);
 
 // The n lowest modes of one type ("flap", "lag" or "torsion") of an uncoupled set.
 std::vector<Mode> ModesOfType(const ModeSet& set, const std::string& type, int n);

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "fem/linear_operator.h"
 #include "fem/mesh.h"
+#include "fem/modes.h"
 
 namespace rotoraero {
 
@@ -36,9 +37,9 @@ Eigen::MatrixXd Block(const Eigen::MatrixXd& a, const std::vector<int>& d) {
   return 0.5 * (b + b.transpose());
 }
 
-double Fundamental(const Eigen::MatrixXd& k, const Eigen::MatrixXd& m) {
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(k, m, Eigen::EigenvaluesOnly);
-  ROTORAERO_ASSERT(es.info() == Eigen::Success);
+// `key` names the input blamed if the eigenproblem fails numerically.
+double Fundamental(const Eigen::MatrixXd& k, const Eigen::MatrixXd& m, const std::string& key) {
+  SymmetricDefiniteSolver es = SolveSymmetricDefinite(k, m, false, key);
   double w2 = es.eigenvalues()(0);
   return std::copysign(std::sqrt(std::abs(w2)), w2);
 }
@@ -61,7 +62,7 @@ UncoupledFundamentals ComputeUncoupledFundamentals(const BladeProperties& blade,
   DofType types[3] = {DofType::kFlap, DofType::kLag, DofType::kTorsion};
   for (int t = 0; t < 3; ++t) {
     auto d = DofsOf(mesh, types[t]);
-    *out[t] = Fundamental(Block(ops.stiffness, d), Block(ops.mass, d));
+    *out[t] = Fundamental(Block(ops.stiffness, d), Block(ops.mass, d), "blade");
   }
   return f;
 }
@@ -98,7 +99,7 @@ TargetSolution ResolveTargets(const BladeProperties& blade, int gauss_points) {
     auto d = DofsOf(mesh0, it.type);
     Eigen::MatrixXd k0 = Block(ops0.stiffness, d), m = Block(ops0.mass, d);
     Eigen::MatrixXd k1 = Block(ops1.stiffness, d) - k0;
-    auto freq = [&](double s) { return Fundamental(k0 + s * k1, m); };
+    auto freq = [&](double s) { return Fundamental(k0 + s * k1, m, it.key); };
     double lo = 0.0, hi = 1.0;
     const double f_lo = freq(lo);
     if (target <= f_lo)

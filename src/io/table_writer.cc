@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <system_error>
@@ -44,6 +45,27 @@ bool WriteAndSync(const std::filesystem::path& tmp, std::string_view contents) {
     return false;
   }
   return ::close(fd) == 0;
+}
+
+// The set this thread's writes join, if any.
+thread_local FileSet* t_file_set = nullptr;
+
+// A temporary name next to `path`, unique to this process and call.
+std::filesystem::path TempName(const std::filesystem::path& dir, const std::filesystem::path& name) {
+  static std::atomic<unsigned long> counter{0};
+  std::string tmp_name = ".";  // not "." + ...: GCC 12 warns falsely (-Wrestrict)
+  tmp_name += name.string();
+  tmp_name += fmt::format(".{}.{}.tmp", ::getpid(), counter++);
+  return dir / tmp_name;
+}
+
+// Creates `dir` if missing; throws InputError(where, ...) if it cannot be.
+void MakeDirectory(const std::filesystem::path& dir, const std::string& where) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) {
+    throw InputError(where, "", "cannot create directory '" + dir.string() + "': " + ec.message());
+  }
 }
 
 }  // namespace
@@ -95,25 +117,58 @@ void WriteFileAtomic(const std::filesystem::path& path, std::string_view content
   const std::string where = path.string();
   if (!path.has_filename()) throw InputError(where, "", "not a file name");
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  MakeDirectory(dir, where);
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) {
-    throw InputError(where, "", "cannot create directory '" + dir.string() + "': " + ec.message());
-  }
-  std::string tmp_name = ".";  // not "." + ...: GCC 12 warns falsely (-Wrestrict)
-  tmp_name += path.filename().string();
-  tmp_name += ".tmp";
-  const fs::path tmp = dir / tmp_name;
+  const fs::path tmp = TempName(dir, path.filename());
   if (!WriteAndSync(tmp, contents)) {
     const int error = errno;
     fs::remove(tmp, ec);
     throw InputError(where, "", "cannot write '" + tmp.string() + "': " + ErrnoMessage(error));
+  }
+  if (t_file_set) {
+    t_file_set->staged_.push_back({tmp, path});
+    return;
   }
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
     const int error = errno;
     fs::remove(tmp, ec);
     throw InputError(where, "", "cannot write: " + ErrnoMessage(error));
   }
+}
+
+FileSet::FileSet() : outer_(t_file_set) { t_file_set = this; }
+
+FileSet::~FileSet() {
+  t_file_set = outer_;
+  std::error_code ec;
+  for (const Staged& s : staged_) std::filesystem::remove(s.tmp, ec);
+}
+
+void FileSet::Commit() {
+  std::vector<Staged> staged = std::move(staged_);
+  staged_.clear();
+  for (size_t i = 0; i < staged.size(); ++i) {
+    if (::rename(staged[i].tmp.c_str(), staged[i].path.c_str()) != 0) {
+      const int error = errno;
+      staged_.assign(staged.begin() + static_cast<long>(i), staged.end());  // removed by ~FileSet
+      throw InputError(staged[i].path.string(), "", "cannot write: " + ErrnoMessage(error));
+    }
+  }
+}
+
+void CheckOutputDirectory(const std::filesystem::path& dir, const std::string& option) {
+  const std::string where = option + " '" + dir.string() + "'";
+  std::error_code ec;
+  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
+    throw InputError(where + ": not a directory");
+  MakeDirectory(dir, where);
+  const std::filesystem::path probe = TempName(dir, "probe");
+  if (!WriteAndSync(probe, "")) {
+    const int error = errno;
+    std::filesystem::remove(probe, ec);
+    throw InputError(where + ": cannot write there: " + ErrnoMessage(error));
+  }
+  std::filesystem::remove(probe, ec);
 }
 
 void WriteCsv(const std::filesystem::path& path, const CsvTable& table) {

@@ -1,5 +1,6 @@
 // Result files: CSV tables and JSON documents, written at full precision and atomically
-// (to DIR/.name.tmp, then renamed), so a failed write leaves no half-written file.
+// (to a temporary DIR/.name.PID.N.tmp unique to the writer, then renamed), so a failed
+// write leaves no half-written file and concurrent runs do not share temporaries.
 #pragma once
 
 #include <cstdint>
@@ -43,8 +44,36 @@ class CsvTable {
 
 // Writes `contents` to `path` atomically, creating missing parent directories. Throws
 // InputError naming `path` and the reason ("out/a.csv: cannot create directory 'out':
-// Permission denied"); the temporary file is removed. Not for two writers of one path.
+// Permission denied"); the temporary file is removed. Inside a FileSet the file is only
+// staged: it appears when the set commits.
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view contents);
+
+// Groups the WriteFileAtomic calls made by this thread while it lives into one set:
+// each file is written to its temporary, and Commit() renames them all into place. If
+// a write fails, or the set is destroyed without Commit() (an exception), every
+// temporary is removed, so a failed set leaves none of its files, old ones untouched.
+class FileSet {
+ public:
+  FileSet();
+  ~FileSet();
+  FileSet(const FileSet&) = delete;
+  FileSet& operator=(const FileSet&) = delete;
+  // Renames every staged file into place; throws InputError if one cannot be (those
+  // renamed before stay, the rest are removed).
+  void Commit();
+
+ private:
+  friend void WriteFileAtomic(const std::filesystem::path&, std::string_view);
+  struct Staged {
+    std::filesystem::path tmp, path;
+  };
+  std::vector<Staged> staged_;
+  FileSet* outer_;
+};
+
+// Checks, before any work, that `dir` is or can be made a directory we can write to
+// (creating it); throws InputError "OPTION 'dir': cannot ..." otherwise.
+void CheckOutputDirectory(const std::filesystem::path& dir, const std::string& option);
 
 // WriteFileAtomic of table.ToString().
 void WriteCsv(const std::filesystem::path& path, const CsvTable& table);

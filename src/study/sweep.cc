@@ -6,6 +6,7 @@
 #include <exception>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 
 #include "core/error.h"
@@ -74,19 +75,35 @@ SweepResult RunSweep(const std::function<Case(const std::vector<std::string>&)>&
   const int per_line = spec.PointsPerLine();
   const int lines = (n + per_line - 1) / per_line;
   std::vector<std::optional<Structure>> structures(lines);
+  std::vector<std::string> structure_errors(lines);
   ParallelFor(lines, out.jobs, [&](int l) {
     const Case& c = out.points[l * per_line].input;
-    if (c.model.type == ModelType::kElasticBlade) structures[l].emplace(BuildStructure(c));
+    if (c.model.type != ModelType::kElasticBlade) return;
+    try {
+      structures[l].emplace(BuildStructure(c));
+    } catch (const std::exception& e) {
+      structure_errors[l] = std::string("structure: ") + e.what();
+    }
   });
 
   ParallelFor(n, out.jobs, [&](int i) {
     SweepPointResult& p = out.points[i];
     const auto ti = std::chrono::steady_clock::now();
     const double mu = p.input.flight.mu;
-    if (p.input.model.type == ModelType::kRigidFlap) {
-      p.result = AnalyzeRigidFlap(p.input, mu);
-    } else {
-      p.result = Analyze(p.input, *structures[i / per_line], mu, {.tip_points = options.tip_points});
+    try {
+      if (p.input.model.type == ModelType::kRigidFlap) {
+        p.result = AnalyzeRigidFlap(p.input, mu);
+      } else if (structures[i / per_line]) {
+        p.result = Analyze(p.input, *structures[i / per_line], mu,
+                           {.tip_points = options.tip_points});
+      } else {
+        p.result.mu = mu;
+        p.result.failure = structure_errors[i / per_line];
+      }
+    } catch (const std::exception& e) {  // one point's failure: the others go on
+      p.result = AnalysisResult{};
+      p.result.mu = mu;
+      p.result.failure = e.what();
     }
     p.seconds = Since(ti);
     if (options.on_point) options.on_point(p);

@@ -44,9 +44,9 @@ struct SweepResult {
 // The case of each point: `load(point.Overrides())`, e.g. LoadCase(path, sets + those).
 // Every point's case is loaded (and so validated) before any work starts, so a bad
 // value throws InputError with nothing computed. Points sharing their non-mu values
-// share one Structure. A point whose trim or response fails is kept, with its reason;
-// the sweep goes on. An InputError raised while analysing is rethrown after all
-// threads stop (the one of the lowest point index).
+// share one Structure. A point whose structure, trim or response fails, or whose
+// analysis throws, is kept as failed with its reason; the sweep goes on, and the
+// finished points are kept.
 SweepResult RunSweep(const std::function<Case(const std::vector<std::string>&)>& load,
                      const SweepSpec& spec, const SweepOptions& options = {});
 

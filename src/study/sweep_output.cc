@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <set>
 
@@ -178,19 +179,41 @@ std::vector<int> LineStarts(const SweepSpec& spec, const SweepResult& r) {
   return starts;
 }
 
+// Removes the plots (.png, .svg, .gp) an earlier sweep left in `dir`: the names
+// WriteSweepOutput gives them (real_<mode>, frequencies[_N], tip_torsion).
+void RemoveSweepPlots(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::path& p = it->path();
+    const std::string ext = p.extension().string();
+    const std::string stem = p.stem().string();
+    if (ext != ".png" && ext != ".svg" && ext != ".gp") continue;
+    if (stem.rfind("real_", 0) == 0 || stem.rfind("frequencies", 0) == 0 || stem == "tip_torsion")
+      stale.push_back(p);
+  }
+  for (const fs::path& p : stale) fs::remove(p, ec);
+}
+
 SweepOutput WriteSweepOutput(const std::filesystem::path& dir, const std::string& case_name,
                              const SweepSpec& spec, const SweepResult& r,
                              const SweepOutputOptions& options) {
   SweepOutput out;
-  auto csv = [&](const std::string& name, const CsvTable& t) {
-    WriteCsv(dir / name, t);
-    out.files.push_back(dir / name);
-  };
-  csv("results.csv", SweepExponentTable(spec, r));
-  csv("points.csv", SweepPointTable(spec, r));
-  csv("tip_response.csv", SweepTipTable(spec, r));
-  WriteJson(dir / "results.json", SweepJson(case_name, spec, r));
-  out.files.push_back(dir / "results.json");
+  {
+    FileSet files;  // the data files all or none
+    auto csv = [&](const std::string& name, const CsvTable& t) {
+      WriteCsv(dir / name, t);
+      out.files.push_back(dir / name);
+    };
+    csv("results.csv", SweepExponentTable(spec, r));
+    csv("points.csv", SweepPointTable(spec, r));
+    csv("tip_response.csv", SweepTipTable(spec, r));
+    WriteJson(dir / "results.json", SweepJson(case_name, spec, r));
+    out.files.push_back(dir / "results.json");
+    files.Commit();
+  }
+  RemoveSweepPlots(dir);
   if (!options.plots) return out;
 
   const std::vector<int> lines = LineStarts(spec, r);

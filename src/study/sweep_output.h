@@ -53,7 +53,9 @@ struct SweepOutput {
   std::string plot_warning;  // first failure message of a plot, if any
 };
 
-// Writes the files into `dir` (created if missing); throws InputError if it cannot.
+// Writes the files into `dir` (created if missing); throws InputError if it cannot. The
+// four data files are written as one set (all or none, io/table_writer.h); the plots
+// of an earlier sweep into `dir` are removed first, so none is left stale.
 SweepOutput WriteSweepOutput(const std::filesystem::path& dir, const std::string& case_name,
                              const SweepSpec& spec, const SweepResult& r,
                              const SweepOutputOptions& options = {});
