@@ -1,9 +1,16 @@
 #!/usr/bin/env bash
 # Installs rotoraero's build dependencies from Debian 12's packages (only what is missing).
+# --fuzz also installs clang and libFuzzer (scripts/fuzz.sh, CI).
 set -euo pipefail
 pkgs=(g++ cmake ninja-build pkg-config libeigen3-dev libsundials-dev libcli11-dev
       libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev
       libbenchmark-dev gnuplot-nox)
+if [ "${1:-}" = "--fuzz" ]; then
+  pkgs+=(clang-14 libclang-rt-14-dev libfuzzer-14-dev python3)
+elif [ $# -gt 0 ]; then
+  echo "usage: install-deps.sh [--fuzz]" >&2
+  exit 2
+fi
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

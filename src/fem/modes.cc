@@ -40,8 +40,8 @@ std::vector<Mode> Solve(const Mesh& mesh, const LinearOperators& ops,
   k = 0.5 * (k + k.transpose()).eval();
   m = 0.5 * (m + m.transpose()).eval();
   SymmetricDefiniteSolver es = SolveSymmetricDefinite(k, m, true, kIllConditionedKey);
-  const double largest = es.eigenvalues().cwiseAbs().maxCoeff();
-  if (n > 0 && es.eigenvalues()(0) < -kNegativeOmegaSqTolerance * largest) {
+  const double largest = n > 0 ? es.eigenvalues().cwiseAbs().maxCoeff() : 0.0;
+  if (n > 0 && es.eigenvalues()(0) < -kNegativeOmegaSqTolerance) {
     throw InputError("", kIllConditionedKey,
                      fmt::format("the structural eigenproblem gives omega^2 = {:.4g} < 0 (largest "
                                  "|omega^2| {:.4g}): {}",

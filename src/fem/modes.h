@@ -19,7 +19,7 @@ struct Mode {
   std::string label;  // "flap1", "lag2", "torsion1", ...
   std::string type;   // "flap", "lag", "torsion"
   double frequency;   // per rev; sqrt(|omega^2|), negative if omega^2 < 0 (round-off only:
-                      // ComputeModes refuses an omega^2 below -kNegativeOmegaSqTolerance)
+                      // ComputeModes refuses one below -kNegativeOmegaSqTolerance)
   double omega_sq;
   // Strain-energy fractions U_type / sum(U_type) with the diagonal blocks of K (sum to 1).
   double energy_flap, energy_lag, energy_torsion;
@@ -38,13 +38,14 @@ struct ModeSet {
 
 // Throws InputError (key "blade") when the eigenproblem fails numerically (mass matrix
 // not positive definite, a non-finite result, or an omega^2 below
-// -kNegativeOmegaSqTolerance times the largest |omega^2|): the blade's properties are
-// too ill-conditioned for double precision, and its output would not be frequencies.
+// -kNegativeOmegaSqTolerance): with stiffnesses >= 0 the rotating blade has no negative
+// omega^2, so one is round-off of an ill-conditioned problem, and its output would not
+// be frequencies.
 ModeSet ComputeModes(const Mesh& mesh, const ModesOptions& options);
 
-// Relative tolerance of a negative omega^2 (round-off of a zero frequency, e.g. the
-// lag mode of a spinning string).
-inline constexpr double kNegativeOmegaSqTolerance = 1e-9;
+// Negative omega^2 (per rev^2) accepted as round-off of a zero frequency (the lag mode
+// of a spinning string): 1e-6, a frequency of 1e-3i per rev.
+inline constexpr double kNegativeOmegaSqTolerance = 1e-6;
 
 using SymmetricDefiniteSolver = Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>;
 

@@ -1,5 +1,6 @@
 #include "io/analysis_report.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 
@@ -8,6 +9,20 @@
 #include "io/table_writer.h"
 
 namespace rotoraero {
+
+namespace {
+
+// `v` with `decimals` places, or in exponent form from 1e6 in magnitude (a diverged
+// iterate), never 90 digits; right-aligned in `width`.
+std::string Cell(double v, int width, int decimals) {
+  const std::string text = std::abs(v) < 1e6 ? fmt::format("{:.{}f}", v, decimals)
+                                             : fmt::format("{:.3e}", v);
+  return fmt::format("{:>{}}", text, width);
+}
+
+constexpr const char* kNotAResult = "last iterate, NOT A RESULT";
+
+}  // namespace
 
 nlohmann::json TrimJson(double mu, const TrimResult& t) {
   return {{"mu", mu},
@@ -23,13 +38,14 @@ nlohmann::json TrimJson(double mu, const TrimResult& t) {
 }
 
 std::string TrimTable(const std::string& case_name, double mu, const TrimResult& t) {
-  std::string s = fmt::format("Propulsive trim of '{}' at mu = {}\n\n", case_name, mu);
-  s += fmt::format("  collective  theta0   {:10.4f} deg\n", t.theta0 * kRadToDeg);
-  s += fmt::format("  cyclic      theta1c  {:10.4f} deg\n", t.theta1c * kRadToDeg);
-  s += fmt::format("  cyclic      theta1s  {:10.4f} deg\n", t.theta1s * kRadToDeg);
-  s += fmt::format("  rotor angle alpha_R  {:10.4f} deg (positive nose up)\n",
-                   t.alpha_R * kRadToDeg);
-  s += fmt::format("  inflow      lambda   {:10.6f}\n", t.lambda);
+  std::string s = fmt::format("Propulsive trim of '{}' at mu = {}{}\n\n", case_name, mu,
+                              t.converged ? "" : fmt::format(" ({})", kNotAResult));
+  s += fmt::format("  collective  theta0   {} deg\n", Cell(t.theta0 * kRadToDeg, 10, 4));
+  s += fmt::format("  cyclic      theta1c  {} deg\n", Cell(t.theta1c * kRadToDeg, 10, 4));
+  s += fmt::format("  cyclic      theta1s  {} deg\n", Cell(t.theta1s * kRadToDeg, 10, 4));
+  s += fmt::format("  rotor angle alpha_R  {} deg (positive nose up)\n",
+                   Cell(t.alpha_R * kRadToDeg, 10, 4));
+  s += fmt::format("  inflow      lambda   {}\n", Cell(t.lambda, 10, 6));
   s += fmt::format("\n  {} after {} Newton iterations, max |residual| = {:.2e}\n",
                    t.converged ? "converged" : "NOT CONVERGED", t.iterations,
                    t.residuals.cwiseAbs().maxCoeff());
@@ -106,14 +122,17 @@ std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r)
       tmin = std::min(tmin, t);
       tmax = std::max(tmax, t);
     }
-    s += fmt::format("  tip torsion between {:.4f} and {:.4f} deg\n", tmin, tmax);
+    s += fmt::format("  tip torsion between {} and {} deg{}\n", Cell(tmin, 0, 4), Cell(tmax, 0, 4),
+                     r.response.converged ? "" : fmt::format(" ({})", kNotAResult));
   }
-  s += "\nFloquet characteristic exponents (per rev; stable if real part < 0)\n";
+  s += fmt::format("\nFloquet characteristic exponents (per rev; stable if real part < 0){}\n",
+                   r.response.converged ? "" : fmt::format(" ({})", kNotAResult));
   s += fmt::format("  {:<10} {:>12} {:>12}  {:<9} {}\n", "mode", "real", "imag", "", "");
   for (const auto& m : r.modes)
-    s += fmt::format("  {:<10} {:>12.5f} {:>12.5f}  {:<9} {}\n",
-                     m.label.empty() ? "?" : m.label, m.zeta, m.omega,
-                     m.zeta < 0 ? "stable" : "UNSTABLE", m.ambiguous ? "(ambiguous: " + m.note + ")" : "");
+    s += fmt::format("  {:<10} {} {}  {:<9} {}\n", m.label.empty() ? "?" : m.label,
+                     Cell(m.zeta, 12, 5), Cell(m.omega, 12, 5),
+                     !r.response.converged ? "-" : m.zeta < 0 ? "stable" : "UNSTABLE",
+                     m.ambiguous ? "(ambiguous: " + m.note + ")" : "");
   return s;
 }
 

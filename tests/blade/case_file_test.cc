@@ -432,7 +432,7 @@ TEST(CaseFileTest, TargetOnAZeroShapeScalesAUniformOne) {
 
 TEST(CaseFileTest, TargetMustBePositive) {
   InputError e = ParseError("[blade.targets]\nflap1 = 1.1\nlag1 = -0.7\ntorsion1 = 3\n");
-  EXPECT_STREQ(e.what(), "cases/x.toml:3: 'blade.targets.lag1': must be > 0 per rev, got -0.7");
+  EXPECT_STREQ(e.what(), "cases/x.toml:3: 'blade.targets.lag1': must be in (0, 100] per rev, got -0.7");
 }
 
 // Errors in the file.
@@ -452,9 +452,10 @@ TEST(CaseFileTest, OutOfRangeForEachKindOfRange) {
     std::string got;
   };
   const std::vector<Bad> bad = {
-      {"[blade]\nmass = 0", "blade.mass", "> 0", "got 0"},
-      {"[blade]\nmass = {x=[0,0.5,1], value=[1,-1,1]}", "blade.mass", "> 0", "got -1 at x = 0.5"},
-      {"[blade]\nEI_lag = -0.01", "blade.EI_lag", ">= 0", "got -0.01"},
+      {"[blade]\nmass = 0", "blade.mass", "in [0.001, 1000]", "got 0"},
+      {"[blade]\nmass = {x=[0,0.5,1], value=[1,-1,1]}", "blade.mass", "in [0.001, 1000]",
+       "got -1 at x = 0.5"},
+      {"[blade]\nEI_lag = -0.01", "blade.EI_lag", "in [0, 1000000]", "got -0.01"},
       {"[blade]\nkm2 = -0.01", "blade.km2", "[0, 0.5]", "got -0.01"},
       {"[blade]\nchord = 0", "blade.chord", "in (0, 0.5]", "got 0"},
       {"[blade]\nroot_offset = 0.5", "blade.root_offset", "in [0, 0.5)", "got 0.5"},
@@ -698,7 +699,7 @@ TEST(CaseFileTest, ValidateCaseChecksDistributionGridAndTargets) {
     FAIL() << "no InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "blade.targets.flap1");
-    EXPECT_THAT(e.what(), HasSubstr("must be > 0 per rev, got 0"));
+    EXPECT_THAT(e.what(), HasSubstr("must be in (0, 100] per rev, got 0"));
   }
 
   Case rigid;

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <unistd.h>
+
 #include "blade/case_file.h"
 #include "core/error.h"
 #include "study/sweep_output.h"
@@ -102,6 +104,53 @@ TEST(SweepTest, AFailingPointIsKeptWithItsReasonAndTheSweepGoesOn) {
   const std::string csv = t.ToString();
   EXPECT_THAT(csv, HasSubstr("3,1,0.3,,nan,nan,0,0,0,nan,"));
   EXPECT_THAT(SweepPointTable(spec, r).ToString(), HasSubstr("3,1,0.3,0,nan"));
+}
+
+TEST(SweepTest, APointWhoseStructureFailsIsKeptAndTheOthersRun) {
+  // flap1 = 0.9 is below the zero-stiffness limit (1/rev): that line's structure fails
+  // (the CLI refuses it when loading; RunSweep must survive a loader that does not).
+  SweepSpec spec = ParseSweepSpec("0.1", {"blade.targets.flap1=0.9,1.125"});
+  int done = 0;
+  SweepResult r = RunSweep(Loader("stiff-inplane.toml"), spec,
+                           {.jobs = 2, .on_point = [&](const SweepPointResult&) { ++done; }});
+  EXPECT_EQ(done, 2);
+  ASSERT_EQ(r.points.size(), 2u);
+  EXPECT_FALSE(r.points[0].result.ok());
+  EXPECT_THAT(r.points[0].result.failure, HasSubstr("blade.targets.flap1"));
+  EXPECT_EQ(r.points[0].result.mu, 0.1);
+  EXPECT_TRUE(r.points[1].result.ok()) << r.points[1].result.failure;
+  EXPECT_EQ(r.failed(), 1);
+}
+
+TEST(SweepTest, AnAnalysisThatThrowsFailsItsPointOnly) {
+  // Lock number 0 is refused by the trim (the CLI refuses it when loading).
+  SweepSpec spec = ParseSweepSpec("0.1,0.2", {"model.lock_number=0,5.5"});
+  SweepResult r = RunSweep(Loader("rigid-flap.toml"), spec, {.jobs = 2});
+  ASSERT_EQ(r.points.size(), 4u);
+  EXPECT_FALSE(r.points[0].result.ok());
+  EXPECT_FALSE(r.points[1].result.ok());
+  EXPECT_THAT(r.points[1].result.failure, HasSubstr("model.lock_number"));
+  EXPECT_TRUE(r.points[2].result.ok());
+  EXPECT_TRUE(r.points[3].result.ok());
+}
+
+TEST(SweepTest, AReusedDirectoryLosesTheOldPlots) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("rotoraero-stale-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const char* f : {"real_flap9.png", "real_flap9.svg", "frequencies_7.gp",
+                        "tip_torsion.png", "notes.txt"})
+    std::ofstream(dir / f) << "old";
+  SweepSpec spec = ParseSweepSpec("0.1", {});
+  SweepResult r = RunSweep(Loader("rigid-flap.toml"), spec);
+  WriteSweepOutput(dir, "rigid", spec, r, {.plots = false});
+  EXPECT_FALSE(std::filesystem::exists(dir / "real_flap9.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "real_flap9.svg"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "frequencies_7.gp"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "tip_torsion.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "notes.txt"));  // not ours: kept
+  EXPECT_TRUE(std::filesystem::exists(dir / "results.csv"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(SweepTest, ABadValueStopsTheSweepBeforeAnyWork) {

@@ -1,0 +1,67 @@
+// A failed analysis prints its last iterate marked as not a result, in sensible form.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "io/analysis_report.h"
+
+namespace rotoraero {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+AnalysisResult Diverged() {
+  AnalysisResult r;
+  r.mu = 0.3;
+  r.trim.converged = true;
+  r.response.converged = false;
+  r.response.message = "did not converge in 20 iterations";
+  r.failure = "quasilinearization: did not converge";
+  r.tip.psi_deg = {0.0, 180.0};
+  r.tip.flap = {0.0, 0.0};
+  r.tip.lag = {0.0, 0.0};
+  r.tip.torsion_deg = {-3.2e89, 1.5e88};
+  IdentifiedMode m;
+  m.label = "lag2";
+  m.zeta = 3.1e29;
+  m.omega = 8.7;
+  r.modes = {m};
+  return r;
+}
+
+TEST(FailedReportTest, LastIterateIsNotAResult) {
+  const std::string s = AnalysisTable("x", Diverged());
+  EXPECT_THAT(s, HasSubstr("tip torsion between -3.200e+89 and 1.500e+88 deg (last iterate, "
+                           "NOT A RESULT)"));
+  EXPECT_THAT(s, HasSubstr("exponents (per rev; stable if real part < 0) (last iterate, NOT A "
+                           "RESULT)"));
+  EXPECT_THAT(s, HasSubstr("3.100e+29"));
+  EXPECT_THAT(s, Not(HasSubstr("UNSTABLE")));  // no verdict from a diverged iterate
+  EXPECT_FALSE(std::regex_search(s, std::regex("[0-9]{20}")));  // no 90-digit numbers
+}
+
+TEST(FailedReportTest, AFailedTrimIsNotAResult) {
+  TrimResult t;
+  t.converged = false;
+  t.theta0 = 1e30;
+  t.message = "singular Jacobian";
+  const std::string s = TrimTable("x", 0.3, t);
+  EXPECT_THAT(s, HasSubstr("(last iterate, NOT A RESULT)"));
+  EXPECT_THAT(s, HasSubstr("e+31 deg"));
+}
+
+TEST(FailedReportTest, AConvergedResultKeepsItsFixedFormat) {
+  AnalysisResult r = Diverged();
+  r.response.converged = true;
+  r.tip.torsion_deg = {-1.4115, -0.1556};
+  r.modes[0].zeta = -0.00068;
+  const std::string s = AnalysisTable("x", r);
+  EXPECT_THAT(s, HasSubstr("tip torsion between -1.4115 and -0.1556 deg\n"));
+  EXPECT_THAT(s, HasSubstr("-0.00068      8.70000  stable"));
+  EXPECT_THAT(s, Not(HasSubstr("NOT A RESULT")));
+}
+
+}  // namespace
+}  // namespace rotoraero
