@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
+#include <algorithm>
 
 namespace {
 
@@ -57,6 +59,16 @@ std::string Word(const std::string& text) {
 
 std::string Case(const std::string& name) {
   return std::string(ROTORAERO_SOURCE_DIR) + "/cases/" + name;
+}
+
+// "blade.nodes=[...]" of n equal elements.
+std::string Nodes(int n) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "blade.nodes=[0";
+  for (int i = 1; i < n; ++i) s << "," << double(i) / n;
+  s << ",1]";
+  return s.str();
 }
 
 // Status 2, nothing on stdout, one line "rotoraero: error: ..." on stderr.
@@ -178,6 +190,22 @@ TEST(HardeningCliTest, TrimFailureIsRepeatedOnStderr) {
   EXPECT_EQ(r.status, 1);
   EXPECT_THAT(r.out, HasSubstr("NOT A RESULT"));
   EXPECT_THAT(r.err, StartsWith("rotoraero: trim did not converge: "));
+}
+
+TEST(HardeningCliTest, AnalyzeWritesItsSetOfFilesWhole) {
+  const fs::path dir = Scratch() / "analysis";
+  CliRun r = Rotoraero("analyze " + Case("rigid-flap.toml") + " --output " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_THAT(names, ::testing::ElementsAre("analysis.json", "exponents.csv", "tip_response.csv"));
+}
+
+TEST(HardeningCliTest, ALargeModelIsAnnouncedOnStderr) {
+  CliRun r = Rotoraero("modes " + Case("uniform-beam.toml") + " --count 1 --set '" + Nodes(201) + "'");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("warning: 201 elements, 1206 degrees of freedom: this may take"));
 }
 
 }  // namespace

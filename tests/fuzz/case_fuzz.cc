@@ -5,14 +5,17 @@
 // timeout. Build and run: scripts/fuzz.sh (CI: .ci/run).
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string_view>
 
 #include "core/error.h"
 #include "fuzz/case_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string_view input(reinterpret_cast<const char*>(data), size);
+  const bool model = std::hash<std::string_view>()(input) % 8 == 0;
   try {
-    rotoraero::RunCaseInput(std::string_view(reinterpret_cast<const char*>(data), size));
+    rotoraero::RunCaseInput(input, model);
   } catch (const rotoraero::InputError&) {
     // The contract: bad input is an InputError.
   }

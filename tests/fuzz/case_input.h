@@ -1,7 +1,9 @@
 // One fuzz input (tests/fuzz/README.md): a TOML case, optionally followed by a line
-// "%%" and one --set override per line. RunCaseInput parses it and, for a valid
-// elastic blade of at most kMaxFuzzElements elements, builds its structure and modes.
-// It returns normally or throws InputError; anything else is a finding.
+// "%%" and one --set override per line. RunCaseInput parses it and, if `model` (the
+// fuzzer: one input in 8, by a hash of its bytes, as the model costs 100 times the
+// parse), for a valid elastic blade of at most kMaxFuzzElements elements builds its
+// structure and modes. It returns normally or throws InputError; anything else is a
+// finding.
 #pragma once
 
 #include <string>
@@ -16,7 +18,7 @@ namespace rotoraero {
 
 inline constexpr size_t kMaxFuzzElements = 40;
 
-inline void RunCaseInput(std::string_view input) {
+inline void RunCaseInput(std::string_view input, bool model = true) {
   std::string_view text = input;
   std::vector<std::string> overrides;
   const size_t sep = input.find("\n%%\n");
@@ -30,7 +32,7 @@ inline void RunCaseInput(std::string_view input) {
     }
   }
   Case c = ParseCase(text, "fuzz.toml", overrides);
-  if (c.model.type != ModelType::kElasticBlade) return;
+  if (!model || c.model.type != ModelType::kElasticBlade) return;
   if (c.blade.nodes.size() > kMaxFuzzElements + 1) return;
   Structure s = BuildStructure(c);
   ComputeModes(s.mesh, {.uncoupled = false, .theta = 0.0});
