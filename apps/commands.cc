@@ -91,12 +91,22 @@ double HighestBasisFrequency(const Case& c, const Structure& s) {
 // needs rk4_steps >= 2 pi omega / 2.83 per period.
 constexpr double kRk4ImaginaryLimit = 2.8284271247461903;
 
+// Numerical damping (per rev) of RK4 on an undamped mode of frequency omega with step
+// h: |R(i omega h)| = 1 - (omega h)^6 / 144 + O((omega h)^8) per step.
+double Rk4Damping(double omega, double h) { return std::pow(omega * h, 6) / 144.0 / h; }
+
+// Numerical damping of the highest basis mode above which the RK4 run is announced.
+constexpr double kRk4DampingWarning = 1e-3;
+
 // The checks of a case that need its models, run by LoadCase as part of validation so
 // they name the key's file and line before any work: the frequency targets reachable,
 // the structural eigenproblem sound, air for a trim, a flap frequency a trim accepts,
-// and a stable RK4 step. `structure` receives the elastic blade's model, built once.
-CaseCheck ModelCheck(Use use, std::optional<Structure>* structure = nullptr) {
-  return [use, structure](const Case& c) {
+// and a stable RK4 step. `structure` receives the elastic blade's model, built once;
+// `warning`, if given, a warning to print before the work (an RK4 step within the
+// stability limit that still damps the basis's highest mode noticeably).
+CaseCheck ModelCheck(Use use, std::optional<Structure>* structure = nullptr,
+                     std::string* warning = nullptr) {
+  return [use, structure, warning](const Case& c) {
     const bool rigid = c.model.type == ModelType::kRigidFlap;
     if (use != Use::kModes) {
       const char* key = rigid ? "model.lock_number" : "rotor.lock_number";
@@ -123,6 +133,16 @@ CaseCheck ModelCheck(Use use, std::optional<Structure>* structure = nullptr) {
                                      "(|lambda h| <= 2.83) for the basis's highest frequency "
                                      "{:.4g}/rev; use at least {}",
                                      c.solution.rk4_steps, omega, needed));
+      }
+      if (warning && Rk4Damping(omega, step) > kRk4DampingWarning) {
+        // Steps for a numerical damping of kRk4DampingWarning / 10.
+        const double h = std::pow(14.4 * kRk4DampingWarning / std::pow(omega, 6), 0.2);
+        *warning = fmt::format(
+            "'solution.rk4_steps': {} steps per period damp the basis's highest mode "
+            "({:.4g}/rev) by about {:.2g}/rev numerically, (omega h)^6 / (144 h); use at least "
+            "{} steps for {:.0e}/rev",
+            c.solution.rk4_steps, omega, Rk4Damping(omega, step),
+            static_cast<int>(std::ceil(2 * kPi / h)), kRk4DampingWarning / 10);
       }
     }
     if (structure) structure->emplace(std::move(s));
@@ -224,8 +244,11 @@ void RegisterAnalyze(CLI::App& app) {
                   "Also write DIR/tip_response.csv, DIR/exponents.csv and DIR/analysis.json");
   cmd->callback([args, mu, out]() {
     std::optional<Structure> structure;
-    Case c = LoadCase(args->case_file, args->sets, ModelCheck(Use::kAnalysis, &structure));
+    std::string warning;
+    Case c =
+        LoadCase(args->case_file, args->sets, ModelCheck(Use::kAnalysis, &structure, &warning));
     if (!out->empty()) CheckOutputDirectory(*out, "--output");
+    if (!warning.empty()) std::cerr << "rotoraero: warning: " << warning << "\n";
     double m = mu->value_or(c.flight.mu);
     AnalysisResult r;
     if (c.model.type == ModelType::kRigidFlap) {
@@ -309,20 +332,26 @@ void RegisterSweep(CLI::App& app) {
     // Load the base case once first, so a bad file or --set is reported on its own.
     Case base = LoadCase(a->common.case_file, a->common.sets);
     CheckOutputDirectory(a->output, "--output");
+    std::string warning;  // the first point's
     auto load = [&](const std::vector<std::string>& overrides) {
       std::vector<std::string> sets = a->common.sets;
       sets.insert(sets.end(), overrides.begin(), overrides.end());
       try {
-        return LoadCase(a->common.case_file, sets, ModelCheck(Use::kAnalysis));
+        return LoadCase(a->common.case_file, sets,
+                        ModelCheck(Use::kAnalysis, nullptr, warning.empty() ? &warning : nullptr));
       } catch (const InputError& e) {
         std::string point;
         for (const auto& o : overrides) point += (point.empty() ? "" : ", ") + o;
+        if (point.empty()) throw;
         throw InputError(std::string(e.what()) + " (sweep point: " + point + ")");
       }
     };
     std::optional<Progress> progress;
     SweepOptions opt{.jobs = a->jobs, .track = !a->no_track};
-    opt.on_start = [&](int total) { progress.emplace(total, "points"); };
+    opt.on_start = [&](int total) {
+      if (!warning.empty()) std::cerr << "rotoraero: warning: " << warning << "\n";
+      progress.emplace(total, "points");
+    };
     opt.on_point = [&](const SweepPointResult& p) {
       if (!p.result.ok())
         progress->Print("  point " + p.point.Label() + " failed: " + p.result.failure);

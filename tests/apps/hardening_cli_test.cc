@@ -171,6 +171,15 @@ TEST(HardeningCliTest, Rk4BeyondItsStabilityLimitIsRefused) {
   EXPECT_THAT(r.err, HasSubstr("use at least 20"));
 }
 
+TEST(HardeningCliTest, Rk4WithinTheLimitButInaccurateIsAnnounced) {
+  CliRun r = Rotoraero("analyze " + Case("stiff-inplane.toml") +
+                       " --mu 0.3 --set solution.integrator=rk4 --set solution.rk4_steps=40");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.err, StartsWith("rotoraero: warning: 'solution.rk4_steps': 40 steps per period "
+                                "damp the basis's highest mode (8.725/rev) by about 0.29/rev"));
+  EXPECT_THAT(r.err, HasSubstr("use at least 198 steps"));
+}
+
 TEST(HardeningCliTest, OutputDirectoryIsCheckedBeforeTheComputation) {
   const fs::path file = Scratch() / "a-file";
   std::ofstream(file) << "x";
