@@ -127,11 +127,11 @@ CaseCheck ModelCheck(Use use, std::optional<Structure>* structure = nullptr,
       const double omega = HighestBasisFrequency(c, s);
       const double step = 2 * kPi / c.solution.rk4_steps;
       if (omega * step > kRk4ImaginaryLimit) {
-        const int needed = static_cast<int>(std::ceil(2 * kPi * omega / kRk4ImaginaryLimit));
+        const double needed = std::ceil(2 * kPi * omega / kRk4ImaginaryLimit);
         throw InputError("", "solution.rk4_steps",
                          fmt::format("{} steps per period are beyond RK4's stability limit "
                                      "(|lambda h| <= 2.83) for the basis's highest frequency "
-                                     "{:.4g}/rev; use at least {}",
+                                     "{:.4g}/rev; use at least {:.0f}",
                                      c.solution.rk4_steps, omega, needed));
       }
       if (warning && Rk4Damping(omega, step) > kRk4DampingWarning) {
@@ -140,9 +140,9 @@ CaseCheck ModelCheck(Use use, std::optional<Structure>* structure = nullptr,
         *warning = fmt::format(
             "'solution.rk4_steps': {} steps per period damp the basis's highest mode "
             "({:.4g}/rev) by about {:.2g}/rev numerically, (omega h)^6 / (144 h); use at least "
-            "{} steps for {:.0e}/rev",
-            c.solution.rk4_steps, omega, Rk4Damping(omega, step),
-            static_cast<int>(std::ceil(2 * kPi / h)), kRk4DampingWarning / 10);
+            "{:.0f} steps for {:.0e}/rev",
+            c.solution.rk4_steps, omega, Rk4Damping(omega, step), std::ceil(2 * kPi / h),
+            kRk4DampingWarning / 10);
       }
     }
     if (structure) structure->emplace(std::move(s));
