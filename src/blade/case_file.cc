@@ -106,6 +106,9 @@ constexpr double kMaxTarget = 100.0;            // per rev
 constexpr double kMinElementLength = 1e-4;      // fraction of the blade length
 constexpr int kMaxElements = 1000;
 constexpr double kMaxStiffnessRatio = 1e12;     // beta_b, beta_t of the docs
+// Work limits: beyond them a run takes hours and gains nothing.
+constexpr int kMaxRk4Steps = 1000000;
+constexpr int kMaxIterations = 1000;
 
 // An interval, possibly unbounded above, with an optional unit for messages.
 struct Range {
@@ -239,14 +242,14 @@ void CheckFields(const Case& c, const Checker& k) {
   k.Check("solution.fd_step", s.fd_step, LeftOpen(0, 0.1));
   k.Check("solution.gauss_points", s.gauss_points, Closed(3, 10));
   k.Check("solution.tolerance", s.tolerance, LeftOpen(0, 0.1));
-  k.Check("solution.rk4_steps", s.rk4_steps, AtLeast(1));
+  k.Check("solution.rk4_steps", s.rk4_steps, Closed(1, kMaxRk4Steps));
   k.Check("solution.ql_tolerance", s.ql_tolerance, LeftOpen(0, 0.1));
-  k.Check("solution.ql_max_iterations", s.ql_max_iterations, AtLeast(1));
+  k.Check("solution.ql_max_iterations", s.ql_max_iterations, Closed(1, kMaxIterations));
   if (s.samples != 0 && (s.samples < 8 || s.samples > 4096))
     k.Fail("solution.samples", fmt::format("must be 0 or in [8, 4096], got {}", s.samples));
 
   k.Check("trim.tolerance", c.trim.tolerance, LeftOpen(0, 0.1));
-  k.Check("trim.max_iterations", c.trim.max_iterations, AtLeast(1));
+  k.Check("trim.max_iterations", c.trim.max_iterations, Closed(1, kMaxIterations));
 }
 
 double Max(const Distribution& d) { return *std::max_element(d.f().begin(), d.f().end()); }

@@ -471,7 +471,10 @@ TEST(CaseFileTest, OutOfRangeForEachKindOfRange) {
       {"[solution]\ngauss_points = 2", "solution.gauss_points", "[3, 10]", "got 2"},
       {"[solution]\nmodes = 0", "solution.modes", ">= 1", "got 0"},
       {"[solution]\ntolerance = 0.5", "solution.tolerance", "(0, 0.1]", "got 0.5"},
-      {"[solution]\nql_max_iterations = 0", "solution.ql_max_iterations", ">= 1", "got 0"},
+      {"[solution]\nql_max_iterations = 0", "solution.ql_max_iterations", "in [1, 1000]", "got 0"},
+      {"[trim]\nmax_iterations = 2147483647", "trim.max_iterations", "in [1, 1000]",
+       "got 2147483647"},
+      {"[solution]\nrk4_steps = 2000000", "solution.rk4_steps", "in [1, 1000000]", "got 2000000"},
       {"[trim]\ntolerance = 0", "trim.tolerance", "(0, 0.1]", "got 0"},
       {"[model]\nflap_frequency = 0", "model.flap_frequency", "> 0 per rev", "got 0"},
   };
