@@ -331,7 +331,6 @@ void RegisterSweep(CLI::App& app) {
     SweepSpec spec = ParseSweepSpec(a->mu, a->vary);
     // Load the base case once first, so a bad file or --set is reported on its own.
     Case base = LoadCase(a->common.case_file, a->common.sets);
-    CheckOutputDirectory(a->output, "--output");
     std::string warning;  // the first point's
     auto load = [&](const std::vector<std::string>& overrides) {
       std::vector<std::string> sets = a->common.sets;
@@ -348,7 +347,8 @@ void RegisterSweep(CLI::App& app) {
     };
     std::optional<Progress> progress;
     SweepOptions opt{.jobs = a->jobs, .track = !a->no_track};
-    opt.on_start = [&](int total) {
+    opt.on_start = [&](int total) {  // every point loaded, nothing computed yet
+      CheckOutputDirectory(a->output, "--output");
       if (!warning.empty()) std::cerr << "rotoraero: warning: " << warning << "\n";
       progress.emplace(total, "points");
     };
