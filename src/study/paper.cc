@@ -54,6 +54,11 @@ std::string Pct(double x) { return std::isfinite(x) ? fmt::format("{:+.0f} %", 1
 std::string F4(double x) { return std::isfinite(x) ? fmt::format("{:.4f}", x) : "-"; }
 std::string F5(double x) { return std::isfinite(x) ? fmt::format("{:.5f}", x) : "-"; }
 
+// Where a real part first reaches zero along mu (NaN: nowhere).
+std::string OnsetText(double onset) {
+  return std::isfinite(onset) ? "≥ 0 from μ = " + FormatDouble(onset) : "never ≥ 0";
+}
+
 // The paper's basis, set explicitly on every run of the reproduction; the twin runs
 // ("+c") take the converged default of the case files (blade/case.h).
 const char* const kPaperBasis = "solution.modes=6";
@@ -438,8 +443,7 @@ std::vector<Claim> FigureClaims(const Run& r, const Figure& f) {
       auto [mx0, on0] = r.MaxAndOnset(0, "lag1");
       add("with coincident CG and EA (x_I = 0) the first lag mode becomes unstable within the "
           "range of advance ratios considered.",
-          fmt::format("largest ζ_L1 over μ ≤ 0.5 is {} (first ζ ≥ 0 at μ = {}).", F5(mx0),
-                      std::isfinite(on0) ? FormatDouble(on0) : "none"),
+          fmt::format("largest ζ_L1 over μ ≤ 0.5 is {} ({}).", F5(mx0), OnsetText(on0)),
           InstabilityVerdict(mx0));
       auto [mxp, onp] = r.MaxAndOnset(0.05, "lag1");
       auto [bp, np] = r.CountBelow(0.05, 0, "lag1");
@@ -456,8 +460,8 @@ std::vector<Claim> FigureClaims(const Run& r, const Figure& f) {
       add("with x_I < 0 the stability of the first lag mode increases, but the blade becomes "
           "unstable in torsion.",
           fmt::format("at x_I = -0.05 c ζ_L1 is below the x_I = 0 value at {} of {} advance "
-                      "ratios; ζ_T1 reaches {} (≥ 0 from μ = {}).",
-                      bn, nn, F5(mxt), std::isfinite(ont) ? FormatDouble(ont) : "never"),
+                      "ratios; ζ_T1 reaches {} ({}).",
+                      bn, nn, F5(mxt), OnsetText(ont)),
           Verdict(bn == nn && mxt > 0, bn > 0 || mxt > 0));
       break;
     }
@@ -487,10 +491,9 @@ std::vector<Claim> FigureClaims(const Run& r, const Figure& f) {
           "μ > 0.4.",
           fmt::format("ζ_T1 at x_I = -0.05 c is above (less damped than) the x_I = 0 value at "
                       "{} of {} advance ratios; its largest value is {} (at μ = 0.45: {}, 0.5: "
-                      "{}; ≥ 0 from μ = {}).",
+                      "{}; {}).",
                       bn, nn, F5(mxn), F5(r.Zeta(-0.05, 0.45, "torsion1")),
-                      F5(r.Zeta(-0.05, 0.5, "torsion1")),
-                      std::isfinite(onn) ? FormatDouble(onn) : "never"),
+                      F5(r.Zeta(-0.05, 0.5, "torsion1")), OnsetText(onn)),
           Verdict(bn == nn && mxn > 0, bn == nn && mxn > -0.01));
       auto [bp, np] = r.CountBelow(0, 0.05, "torsion1");
       add("a nonzero CG offset of either sign degrades the torsional stability (mild "
@@ -510,11 +513,10 @@ std::vector<Claim> FigureClaims(const Run& r, const Figure& f) {
       auto [mxp, onp] = r.MaxAndOnset(0.05, "torsion1");
       add("the first torsion mode is strongly destabilized by moving the AC behind the EA "
           "(x_A < 0) and becomes unstable for μ > 0.45.",
-          fmt::format("at x_A = -0.05 c the largest ζ_T1 is {} (≥ 0 from μ = {}); at x_A = "
-                      "+0.05 c it is {} (≥ 0 from μ = {}): the AC {} the EA is the more "
+          fmt::format("at x_A = -0.05 c the largest ζ_T1 is {} ({}); at x_A = "
+                      "+0.05 c it is {} ({}): the AC {} the EA is the more "
                       "destabilizing.",
-                      F5(mxn), std::isfinite(onn) ? FormatDouble(onn) : "never", F5(mxp),
-                      std::isfinite(onp) ? FormatDouble(onp) : "never",
+                      F5(mxn), OnsetText(onn), F5(mxp), OnsetText(onp),
                       mxp > mxn ? "*ahead of*" : "behind"),
           Verdict(mxn > 0, mxn > r.MaxAndOnset(0, "torsion1").first));
       break;

@@ -164,16 +164,19 @@ TEST(HardeningCliTest, ChecksThatNeedTheModelComeFirstWithTheLine) {
   EXPECT_FALSE(fs::exists(Scratch() / "sw" / "results.csv"));
 }
 
+// The example: the paper's six modes (highest 8.725/rev).
 TEST(HardeningCliTest, Rk4BeyondItsStabilityLimitIsRefused) {
   CliRun r = Rotoraero("analyze " + Case("stiff-inplane.toml") +
-                    " --set solution.integrator=rk4 --set solution.rk4_steps=16");
+                       " --set solution.modes=6 --set solution.integrator=rk4"
+                       " --set solution.rk4_steps=16");
   ExpectInputError(r, "'solution.rk4_steps': 16 steps per period are beyond RK4's stability");
   EXPECT_THAT(r.err, HasSubstr("use at least 20"));
 }
 
 TEST(HardeningCliTest, Rk4WithinTheLimitButInaccurateIsAnnounced) {
   CliRun r = Rotoraero("analyze " + Case("stiff-inplane.toml") +
-                       " --mu 0.3 --set solution.integrator=rk4 --set solution.rk4_steps=40");
+                       " --mu 0.3 --set solution.modes=6 --set solution.integrator=rk4"
+                       " --set solution.rk4_steps=40");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(r.err, StartsWith("rotoraero: warning: 'solution.rk4_steps': 40 steps per period "
                                 "damp the basis's highest mode (8.725/rev) by about 0.29/rev"));

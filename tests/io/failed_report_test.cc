@@ -35,8 +35,7 @@ TEST(FailedReportTest, LastIterateIsNotAResult) {
   const std::string s = AnalysisTable("x", Diverged());
   EXPECT_THAT(s, HasSubstr("tip torsion between -3.200e+89 and 1.500e+88 deg (last iterate, "
                            "NOT A RESULT)"));
-  EXPECT_THAT(s, HasSubstr("exponents (per rev; stable if real part < 0) (last iterate, NOT A "
-                           "RESULT)"));
+  EXPECT_THAT(s, HasSubstr("1 with constant coefficients) (last iterate, NOT A RESULT)"));
   EXPECT_THAT(s, HasSubstr("3.100e+29"));
   EXPECT_THAT(s, Not(HasSubstr("UNSTABLE")));  // no verdict from a diverged iterate
   EXPECT_FALSE(std::regex_search(s, std::regex("[0-9]{20}")));  // no 90-digit numbers
@@ -59,7 +58,7 @@ TEST(FailedReportTest, AConvergedResultKeepsItsFixedFormat) {
   r.modes[0].zeta = -0.00068;
   const std::string s = AnalysisTable("x", r);
   EXPECT_THAT(s, HasSubstr("tip torsion between -1.4115 and -0.1556 deg\n"));
-  EXPECT_THAT(s, HasSubstr("-0.00068      8.70000  stable"));
+  EXPECT_THAT(s, HasSubstr("-0.00068      8.70000    0.00  stable"));
   EXPECT_THAT(s, Not(HasSubstr("NOT A RESULT")));
 }
 

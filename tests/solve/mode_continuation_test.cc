@@ -269,7 +269,10 @@ TEST(ModeContinuationTest, TableOnePointBranchesAndLabels) {
   ExpectHarmonicBranches(r);
   const IdentifiedMode* flap2 = ByLabel(r.modes, "flap2");
   ASSERT_NE(flap2, nullptr);
-  EXPECT_NEAR(flap2->omega, 3.38, 0.01);  // was 3.615
+  // Was 3.615. The harmonic content gave 3.376 before the section-spin correction of
+  // issue 9 section 3, which lowers flap2 by about 0.014/rev at this point (the branch
+  // itself is checked against the harmonic content above).
+  EXPECT_NEAR(flap2->omega, 3.36, 0.01);
   EXPECT_GT(flap2->branch_confidence, 0.8);
   // lag1 is locked at 1.5/rev: one entry with both real multipliers.
   const IdentifiedMode* lag1 = ByLabel(r.modes, "lag1");
@@ -328,30 +331,30 @@ TEST(ModeContinuationTest, WiderChordKeepsTorsionAndFlapLabels) {
   }
 }
 
-// Stiff blade, x_I = -0.05 c, mu = 0.5: flap1 and flap2 both lock at 1.5/rev on the way
-// and unlock with exchanged members (a complex pair followed from both). Every label is
-// one entry, the real pair is one locked entry, and the exchange is flagged.
-TEST(ModeContinuationTest, PairsExchangingMembersThroughALockKeepOneLabelEach) {
+// Stiff blade, x_I = -0.05 c, mu = 0.5, the paper's six modes: flap1 is locked at
+// 1.5/rev and flap2 and lag1 are close to it. Every label is one entry and the real pair
+// is one locked entry. (Before the physics corrections of issue 9 section 3, flap1 and
+// flap2 both locked on the way and unlocked with exchanged members here; that exchange no
+// longer occurs at this point, so its flag is not exercised by this test.)
+TEST(ModeContinuationTest, LockedPairNearOtherModesKeepsOneLabelEach) {
   Case c = Baseline("stiff-inplane");
+  c.solution.modes = 6;
   c.blade.x_I = -0.05;
   const AnalysisResult r = AnalyzeCase(c, 0.5);
   std::map<std::string, int> seen;
   for (const auto& m : r.modes) ++seen[m.label];
   EXPECT_EQ(seen.size(), 6u);
+  EXPECT_EQ(seen.count(""), 0u);
   for (const auto& [label, count] : seen) EXPECT_EQ(count, 1) << label;
-  int locked = 0, exchanged = 0;
-  for (const auto& m : r.modes) {
-    locked += m.locked;
-    exchanged += m.note.find("exchange members") != std::string::npos;
-  }
+  int locked = 0;
+  for (const auto& m : r.modes) locked += m.locked;
   EXPECT_EQ(locked, 1);
-  EXPECT_EQ(exchanged, 2);
 }
 
 // Nodal coordinates in hover: the analysis itself is slow (n ~ 120), so the hover
 // linearization about the undeflected blade at the trimmed collective stands in for it.
 // Every labelled exponent must be the one of the same label in modal coordinates (within
-// the truncation of 6 coupled modes), not a nearly undamped spurious exponent.
+// the truncation of the coupled basis), not a nearly undamped spurious exponent.
 TEST(ModeContinuationTest, NodalHoverLabelsTheModalExponents) {
   Case c = Baseline("stiff-inplane");
   Structure s = BuildStructure(c);
@@ -383,7 +386,7 @@ TEST(ModeContinuationTest, NodalHoverLabelsTheModalExponents) {
     EXPECT_NEAR(m.zeta, ref->zeta, 0.02) << m.label;
     EXPECT_NEAR(m.omega, ref->omega, 0.05) << m.label;
   }
-  EXPECT_EQ(labelled, 6);
+  EXPECT_EQ(labelled, c.solution.modes);  // every mode of the modal reference
   const IdentifiedMode* t1 = ByLabel(nodal, "torsion1");
   ASSERT_NE(t1, nullptr);
   EXPECT_LT(t1->zeta, -0.1);  // was a nearly undamped exponent (-0.0008)
