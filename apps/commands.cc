@@ -115,7 +115,7 @@ CaseCheck ModelCheck(Use use, std::optional<Structure>* structure = nullptr,
       if (!(gamma > 0))
         throw InputError("", key,
                          "0 means no air: the modes command works without air, but trim and "
-                         "analyze need a Lock number > 0 (fixed-control analyses: issue 10)");
+                         "analyze need a Lock number > 0 (fixed-control analyses are not available yet)");
       if (rigid && c.model.flap_frequency < 1.0)
         throw InputError("", "model.flap_frequency",
                          fmt::format("the rigid-flap trim needs a flap frequency >= 1 per rev "
@@ -265,7 +265,7 @@ void RegisterAnalyze(CLI::App& app) {
       auto load = [&](const std::vector<std::string>& overrides) {
         std::vector<std::string> sets = args->sets;
         sets.insert(sets.end(), overrides.begin(), overrides.end());
-        return LoadCase(args->case_file, sets);
+        return LoadCase(args->case_file, sets, ModelCheck(Use::kAnalysis));  // each basis
       };
       BasisConvergence b = RunBasisConvergence(load, c, m, convergence_tol->value_or(1e-3));
       if (args->format == "json")
@@ -352,7 +352,8 @@ void RegisterSweep(CLI::App& app) {
             "Advance ratio of the tip torsion plot (default: largest)");
   cmd->add_flag("--no-plots", a->no_plots, "Write the data only");
   cmd->add_flag("--no-track", a->no_track,
-                "Label every point alone instead of tracking modes along mu");
+                "Skip the cross-check of the labels by MAC tracking along mu (every point is\n"
+                "labelled alone either way)");
   cmd->callback([a]() {
     SweepSpec spec = ParseSweepSpec(a->mu, a->vary);
     // Load the base case once first, so a bad file or --set is reported on its own.

@@ -85,7 +85,7 @@ nlohmann::json AnalysisJson(const std::string& case_name, const AnalysisResult& 
                    {"psi_deg", r.tip.psi_deg},
                    {"tip", {{"flap", r.tip.flap}, {"lag", r.tip.lag},
                             {"torsion_deg", r.tip.torsion_deg}}}};
-  bool stable = !r.modes.empty();
+  bool stable = r.ok() && !r.modes.empty();  // a failed run's last iterate is no verdict
   for (const auto& m : r.modes) stable = stable && m.zeta < 0.0;
   auto number = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
   j["stability"] = {{"stable", stable},

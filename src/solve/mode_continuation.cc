@@ -66,6 +66,8 @@ Matching Match(const std::vector<Track>& tracks, const Spectrum& next, bool mult
     for (int j = 0; j < n; ++j) {
       cost(i, j) = Distance(tracks[i].value, next.values[j], multiplier) +
                    kMacWeight * (1.0 - Mac(tracks[i].vector, next.vectors.col(j)));
+      // A NaN would break the strict weak ordering of the sort below.
+      if (!std::isfinite(cost(i, j))) cost(i, j) = std::numeric_limits<double>::infinity();
       pairs.emplace_back(cost(i, j), i, j);
     }
   std::sort(pairs.begin(), pairs.end());
@@ -312,12 +314,16 @@ std::vector<IdentifiedMode> LabelByContinuation(const std::vector<FloquetExponen
   const int n = static_cast<int>(exponents.size());
   const int m = static_cast<int>(reference.projection.cols());
   const Eigen::MatrixXd A0 = ContinuationStart(reference, n);
-  if (A0.size() == 0 || linearization.empty() || linearization.dimension() != n * n) {
+  const bool finite = !linearization.empty() && linearization.sample_matrix().allFinite();
+  if (A0.size() == 0 || !finite || linearization.dimension() != n * n) {
     ModeIdentificationOptions mo;
     mo.use_velocity = false;
     std::vector<IdentifiedMode> modes = IdentifyModes(exponents, reference, mo);
+    const char* why = A0.size() == 0 || linearization.empty()
+                          ? "no start for the continuation: labelled by participation"
+                          : "non-finite linearization: labelled by participation";
     for (IdentifiedMode& mode : modes)
-      if (mode.note.empty()) mode.note = "no start for the continuation: labelled by participation";
+      if (mode.note.empty()) mode.note = why;
     return modes;
   }
 

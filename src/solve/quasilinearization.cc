@@ -248,13 +248,14 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
     }
     report.floquet = std::move(floquet);
     report.response = std::move(response);
-    current = report.response;
     const bool converged =
         it.response_change < options.tolerance && it.exponent_change < options.tolerance;
-    // The B the last Floquet analysis saw (samples = 0: kLinearizationSamples more model
-    // evaluations, counted in this iteration).
+    // The B the last Floquet analysis saw, about q^k (samples = 0: kLinearizationSamples
+    // more model evaluations, counted in this iteration); `linear` refers to `current`, so
+    // this comes before `current` moves on to q^{k+1}.
     if (converged || k + 1 == options.max_iterations)
       report.linearization = linear.Table(QuasilinearizationReport::kLinearizationSamples);
+    current = report.response;
     finish("");
     if (converged) {
       report.converged = true;

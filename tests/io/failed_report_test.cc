@@ -41,6 +41,14 @@ TEST(FailedReportTest, LastIterateIsNotAResult) {
   EXPECT_FALSE(std::regex_search(s, std::regex("[0-9]{20}")));  // no 90-digit numbers
 }
 
+TEST(FailedReportTest, TheJsonOfAFailedRunIsNotStable) {
+  AnalysisResult r = Diverged();
+  for (auto& m : r.modes) m.zeta = -1.0;  // a last iterate that looks stable
+  EXPECT_FALSE(AnalysisJson("x", r)["stability"]["stable"].get<bool>());
+  r.response.converged = true;
+  EXPECT_EQ(AnalysisJson("x", r)["stability"]["stable"].get<bool>(), r.ok());
+}
+
 TEST(FailedReportTest, AFailedTrimIsNotAResult) {
   TrimResult t;
   t.converged = false;

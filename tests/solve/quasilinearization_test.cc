@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include "core/constants.h"
@@ -123,6 +124,34 @@ TEST(QuasilinearizationTest, NonConvergenceIsAReportWithHistory) {
   EXPECT_FALSE(r.response.empty());  // the last iterate is still available
   EXPECT_EQ(r.q(0.0).size(), 2);
   EXPECT_FALSE(r.FullReport().empty());
+}
+
+// The stored linearization is the B of the last Floquet analysis, i.e. about q^k, not
+// about the new response q^{k+1}: with one iteration from q^0 = 0 and samples = 0 it is
+// the Jacobian about the zero state.
+TEST(QuasilinearizationTest, StoredLinearizationIsAboutTheIterateItWasTakenAbout) {
+  const ManufacturedDuffing system;
+  QuasilinearizationOptions o = Options(Integrator::kAdams, 1e-8, 1e-6);
+  o.max_iterations = 1;
+  o.samples = 0;
+  const QuasilinearizationReport r = SolvePeriodicResponse(system, o);
+  const int n = system.size();
+  ASSERT_EQ(r.linearization.dimension(), n * n);
+  double gap_to_new_response = 0.0;
+  for (int j = 0; j < r.linearization.samples(); ++j) {
+    const double psi = 2.0 * kPi * j / r.linearization.samples();
+    auto b = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+      Eigen::VectorXd F;
+      Eigen::MatrixXd dq, dqd;
+      system.Evaluate(psi, q, qd, &F, &dq, &dqd);
+      return Eigen::MatrixXd((Eigen::MatrixXd::Identity(n, n) - dqd).lu().solve(dq));
+    };
+    const Eigen::VectorXd sample = r.linearization.Sample(j);
+    const Eigen::Map<const Eigen::MatrixXd> stored(sample.data(), n, n);
+    EXPECT_LT((stored - b(Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n))).norm(), 1e-12);
+    gap_to_new_response = std::max(gap_to_new_response, (stored - b(r.q(psi), r.qdot(psi))).norm());
+  }
+  EXPECT_GT(gap_to_new_response, 1e-3);  // the test can tell the two apart
 }
 
 TEST(QuasilinearizationTest, LinearSystemConvergesInTwoIterations) {
