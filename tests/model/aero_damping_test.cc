@@ -120,6 +120,14 @@ OneMode Make(Case c, int modes, const OperatingPoint& op = {}) {
   return o;
 }
 
+// The hover exponent nearest `freq` of the full finite-element model (every nodal degree
+// of freedom), which couples the mode to the others, as a ratio to the one-mode closed form.
+double NodalRatio(Case c, double freq, double reference) {
+  c.solution.coordinates = Coordinates::kNodal;
+  OneMode all = Make(c, 1);
+  return Nearest(Exponents(*all.sys, 0.0), freq).real() / reference;
+}
+
 TEST(AeroDampingTest, HoverFlapModeMatchesStripTheory) {
   const Case c = StiffLagAndTorsion();
   OneMode one = Make(c, 1);
@@ -140,11 +148,7 @@ TEST(AeroDampingTest, HoverFlapModeMatchesStripTheory) {
   EXPECT_NEAR(ev.real() / issue, 1.0, 1e-3);
   // The full coupled model (every finite-element degree of freedom) couples flap1 to
   // the higher flap modes through int x w_1 w_k; the single-mode value holds to 1 %.
-  Case nodal = c;
-  nodal.solution.coordinates = Coordinates::kNodal;
-  OneMode all = Make(nodal, 1);
-  const std::complex<double> full = Nearest(Exponents(*all.sys, 0.0), 1.1);
-  EXPECT_NEAR(full.real() / reference, 1.0, 1e-2);
+  EXPECT_NEAR(NodalRatio(c, 1.1, reference), 1.0, 1e-2);
 }
 
 TEST(AeroDampingTest, HoverTorsionModeMatchesStripTheory) {
@@ -159,11 +163,7 @@ TEST(AeroDampingTest, HoverTorsionModeMatchesStripTheory) {
                            (2.0 * (i.mk_p2 + 3.0 * kPi * rho * std::pow(b, 4) / 8.0 * i.p2));
   const std::complex<double> ev = Nearest(Exponents(*one.sys, 0.0), 3.17);
   EXPECT_NEAR(ev.real(), reference, 1e-10 * std::abs(reference));
-  Case nodal = c;
-  nodal.solution.coordinates = Coordinates::kNodal;
-  OneMode all = Make(nodal, 1);
-  const std::complex<double> full = Nearest(Exponents(*all.sys, 0.0), 3.17);
-  EXPECT_NEAR(full.real() / reference, 1.0, 1e-2);
+  EXPECT_NEAR(NodalRatio(c, 3.17, reference), 1.0, 1e-2);
 }
 
 // At a fixed Lock number the torsion damping scales as c^2 / km^2 (apart from the
