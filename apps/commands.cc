@@ -22,6 +22,7 @@
 #include "io/sweep_spec.h"
 #include "model/blade_system.h"
 #include "solve/analysis.h"
+#include "study/case_check.h"
 #include "study/convergence.h"
 #include "study/paper.h"
 #include "study/sweep.h"
@@ -74,104 +75,15 @@ CLI::Option* AddNumber(CLI::App* cmd, const std::string& flag, std::optional<dou
       ->type_name("NUMBER");
 }
 
-// What a command does with a case, for the checks run as part of its validation.
-enum class Use { kModes, kTrim, kAnalysis };
-
-// The highest frequency (per rev) of the analysis basis at zero pitch: the last chosen
-// mode in modal coordinates, the mesh's highest in nodal ones.
-double HighestBasisFrequency(const Case& c, const Structure& s) {
-  if (c.solution.coordinates == Coordinates::kNodal) {
-    ModeSet all = ComputeModes(s.mesh, {.uncoupled = false, .theta = 0.0});
-    return all.modes.back().frequency;
-  }
-  return ChooseBasis(s, c.solution, 0.0).chosen.back().frequency;
-}
-
-// Classic RK4 is stable on the imaginary axis for |lambda h| <= 2 sqrt(2) (Hairer &
-// Wanner, Solving ODEs II, Sec. IV.2): the basis's highest frequency omega (per rev)
-// needs rk4_steps >= 2 pi omega / 2.83 per period.
-constexpr double kRk4ImaginaryLimit = 2.8284271247461903;
-
-// Numerical damping (per rev) of RK4 on an undamped mode of frequency omega with step
-// h: |R(i omega h)| = 1 - (omega h)^6 / 144 + O((omega h)^8) per step.
-double Rk4Damping(double omega, double h) { return std::pow(omega * h, 6) / 144.0 / h; }
-
-// Numerical damping of the highest basis mode above which the RK4 run is announced.
-constexpr double kRk4DampingWarning = 1e-3;
-
-// The checks of a case that need its models, run by LoadCase as part of validation so
-// they name the key's file and line before any work: the frequency targets reachable,
-// the structural eigenproblem sound, air for a trim, a flap frequency a trim accepts,
-// and a stable RK4 step. `structure` receives the elastic blade's model, built once;
-// `warning`, if given, a warning to print before the work (an RK4 step within the
-// stability limit that still damps the basis's highest mode noticeably).
-CaseCheck ModelCheck(Use use, std::optional<Structure>* structure = nullptr,
-                     std::string* warning = nullptr) {
-  return [use, structure, warning](const Case& c) {
-    const bool rigid = c.model.type == ModelType::kRigidFlap;
-    if (use != Use::kModes) {
-      const char* key = rigid ? "model.lock_number" : "rotor.lock_number";
-      const double gamma = rigid ? c.model.lock_number : c.rotor.lock_number;
-      if (!(gamma > 0))
-        throw InputError("", key,
-                         "0 means no air: the modes command works without air, but trim and "
-                         "analyze need a Lock number > 0 (fixed-control analyses are not available yet)");
-      if (rigid && c.model.flap_frequency < 1.0)
-        throw InputError("", "model.flap_frequency",
-                         fmt::format("the rigid-flap trim needs a flap frequency >= 1 per rev "
-                                     "(a blade with a flap spring), got {}",
-                                     c.model.flap_frequency));
-    }
-    if (rigid) return;
-    Structure s = BuildStructure(c);
-    if (use != Use::kModes && c.solution.integrator == Integrator::kRk4) {
-      const double omega = HighestBasisFrequency(c, s);
-      const double step = 2 * kPi / c.solution.rk4_steps;
-      if (omega * step > kRk4ImaginaryLimit) {
-        const double needed = std::ceil(2 * kPi * omega / kRk4ImaginaryLimit);
-        throw InputError("", "solution.rk4_steps",
-                         fmt::format("{} steps per period are beyond RK4's stability limit "
-                                     "(|lambda h| <= 2.83) for the basis's highest frequency "
-                                     "{:.4g}/rev; use at least {:.0f}",
-                                     c.solution.rk4_steps, omega, needed));
-      }
-      if (warning && Rk4Damping(omega, step) > kRk4DampingWarning) {
-        // Steps for a numerical damping of kRk4DampingWarning / 10.
-        const double h = std::pow(14.4 * kRk4DampingWarning / std::pow(omega, 6), 0.2);
-        *warning = fmt::format(
-            "'solution.rk4_steps': {} steps per period damp the basis's highest mode "
-            "({:.4g}/rev) by about {:.2g}/rev numerically, (omega h)^6 / (144 h); use at least "
-            "{:.0f} steps for {:.0e}/rev",
-            c.solution.rk4_steps, omega, Rk4Damping(omega, step), std::ceil(2 * kPi / h),
-            kRk4DampingWarning / 10);
-      }
-    }
-    if (structure) structure->emplace(std::move(s));
-  };
-}
+using Use = CaseUse;
 
 Case LoadElasticCase(const CommonArgs& a, Use use, std::optional<Structure>* s) {
-  Case c = LoadCase(a.case_file, a.sets, [&](const Case& k) {
-    if (k.model.type != ModelType::kElasticBlade)
-      throw InputError("", "model.type", "this command needs the elastic-blade model");
-    ModelCheck(use, s)(k);
-  });
-  return c;
+  return LoadCase(a.case_file, a.sets, ElasticModelCheck(use, s));
 }
 
-// Elements (in nodal coordinates) or dense degrees of freedom beyond which an analysis
-// takes minutes: the run is announced on stderr first.
-constexpr int kSlowNodalElements = 100;
-constexpr int kSlowDofs = 1200;
-
 void WarnSize(const Case& c, const Structure& s) {
-  const int dofs = s.mesh.num_dofs();
-  const int elements = static_cast<int>(c.blade.nodes.size()) - 1;
-  const bool nodal = c.solution.coordinates == Coordinates::kNodal;
-  if ((nodal && elements > kSlowNodalElements) || dofs > kSlowDofs)
-    std::cerr << fmt::format(
-        "rotoraero: warning: {} elements, {} degrees of freedom{}: this may take minutes\n",
-        elements, dofs, nodal ? " in nodal coordinates" : "");
+  const std::string w = SizeWarning(c, s);
+  if (!w.empty()) std::cerr << "rotoraero: warning: " << w << "\n";
 }
 
 void RegisterModes(CLI::App& app) {
@@ -357,20 +269,13 @@ void RegisterSweep(CLI::App& app) {
   cmd->callback([a]() {
     SweepSpec spec = ParseSweepSpec(a->mu, a->vary);
     // Load the base case once first, so a bad file or --set is reported on its own.
-    Case base = LoadCase(a->common.case_file, a->common.sets);
+    Case base;
+    const CaseSource source = ReadCaseSource(a->common.case_file, a->common.sets, &base);
     std::string warning;  // the first point's
     auto load = [&](const std::vector<std::string>& overrides) {
-      std::vector<std::string> sets = a->common.sets;
-      sets.insert(sets.end(), overrides.begin(), overrides.end());
-      try {
-        return LoadCase(a->common.case_file, sets,
-                        ModelCheck(Use::kAnalysis, nullptr, warning.empty() ? &warning : nullptr));
-      } catch (const InputError& e) {
-        std::string point;
-        for (const auto& o : overrides) point += (point.empty() ? "" : ", ") + o;
-        if (point.empty()) throw;
-        throw InputError(std::string(e.what()) + " (sweep point: " + point + ")");
-      }
+      return LoadSweepPointCase(
+          source, overrides,
+          ModelCheck(Use::kAnalysis, nullptr, warning.empty() ? &warning : nullptr));
     };
     std::optional<Progress> progress;
     SweepOptions opt{.jobs = a->jobs, .track = !a->no_track};

@@ -4,13 +4,16 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
+#include <fstream>
 #include <mutex>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <thread>
 
 #include <fmt/format.h>
 
+#include "blade/case_file.h"
 #include "core/error.h"
 #include "fem/structure.h"
 
@@ -87,11 +90,9 @@ void ParallelFor(int n, int jobs, const std::function<void(int)>& fn) {
     if (e) std::rethrow_exception(e);
 }
 
-SweepResult RunSweep(const std::function<Case(const std::vector<std::string>&)>& load,
-                     const SweepSpec& spec, const SweepOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
+SweepResult PrepareSweep(const std::function<Case(const std::vector<std::string>&)>& load,
+                         const SweepSpec& spec) {
   SweepResult out;
-  out.jobs = ResolveJobs(options.jobs);
   std::vector<SweepPoint> points = spec.Points();
   const int n = static_cast<int>(points.size());
   out.points.resize(n);
@@ -99,6 +100,61 @@ SweepResult RunSweep(const std::function<Case(const std::vector<std::string>&)>&
     out.points[i].point = points[i];
     out.points[i].input = load(points[i].Overrides());
   }
+  return out;
+}
+
+std::optional<Structure> BuildSweepStructure(const Case& c, std::string* error) {
+  if (c.model.type != ModelType::kElasticBlade) return std::nullopt;
+  try {
+    return BuildStructure(c);
+  } catch (const std::exception& e) {
+    *error = std::string("structure: ") + e.what();
+    return std::nullopt;
+  }
+}
+
+void EvaluateSweepPoint(SweepPointResult* p, const Structure* structure,
+                        const std::string& structure_error, int tip_points) {
+  const auto ti = std::chrono::steady_clock::now();
+  const double mu = p->input.flight.mu;
+  try {
+    if (p->input.model.type == ModelType::kRigidFlap) {
+      p->result = AnalyzeRigidFlap(p->input, mu);
+    } else if (structure) {
+      p->result = Analyze(p->input, *structure, mu, {.tip_points = tip_points});
+    } else {
+      p->result = AnalysisResult{};
+      p->result.mu = mu;
+      p->result.failure = structure_error;
+    }
+  } catch (const std::exception& e) {  // one point's failure: the others go on
+    p->result = AnalysisResult{};
+    p->result.mu = mu;
+    p->result.failure = e.what();
+  }
+  p->seconds = Since(ti);
+}
+
+void CrossCheckSweep(const SweepSpec& spec, SweepResult* r) {
+  const int n = static_cast<int>(r->points.size());
+  const int per_line = spec.PointsPerLine();
+  for (int first = 0; first < n; first += per_line) {
+    const AnalysisResult* previous = nullptr;
+    for (int i = first; i < std::min(n, first + per_line); ++i) {
+      AnalysisResult& a = r->points[i].result;
+      if (!a.ok()) continue;
+      if (previous) CrossCheckLabels(*previous, &a);
+      previous = &a;
+    }
+  }
+}
+
+SweepResult RunSweep(const std::function<Case(const std::vector<std::string>&)>& load,
+                     const SweepSpec& spec, const SweepOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SweepResult out = PrepareSweep(load, spec);
+  out.jobs = ResolveJobs(options.jobs);
+  const int n = static_cast<int>(out.points.size());
 
   if (options.on_start) options.on_start(n);
 
@@ -108,51 +164,44 @@ SweepResult RunSweep(const std::function<Case(const std::vector<std::string>&)>&
   std::vector<std::optional<Structure>> structures(lines);
   std::vector<std::string> structure_errors(lines);
   ParallelFor(lines, out.jobs, [&](int l) {
-    const Case& c = out.points[l * per_line].input;
-    if (c.model.type != ModelType::kElasticBlade) return;
-    try {
-      structures[l].emplace(BuildStructure(c));
-    } catch (const std::exception& e) {
-      structure_errors[l] = std::string("structure: ") + e.what();
-    }
+    structures[l] = BuildSweepStructure(out.points[l * per_line].input, &structure_errors[l]);
   });
 
   ParallelFor(n, out.jobs, [&](int i) {
-    SweepPointResult& p = out.points[i];
-    const auto ti = std::chrono::steady_clock::now();
-    const double mu = p.input.flight.mu;
-    try {
-      if (p.input.model.type == ModelType::kRigidFlap) {
-        p.result = AnalyzeRigidFlap(p.input, mu);
-      } else if (structures[i / per_line]) {
-        p.result = Analyze(p.input, *structures[i / per_line], mu,
-                           {.tip_points = options.tip_points});
-      } else {
-        p.result.mu = mu;
-        p.result.failure = structure_errors[i / per_line];
-      }
-    } catch (const std::exception& e) {  // one point's failure: the others go on
-      p.result = AnalysisResult{};
-      p.result.mu = mu;
-      p.result.failure = e.what();
-    }
-    p.seconds = Since(ti);
-    if (options.on_point) options.on_point(p);
+    const int l = i / per_line;
+    EvaluateSweepPoint(&out.points[i], structures[l] ? &*structures[l] : nullptr,
+                       structure_errors[l], options.tip_points);
+    if (options.on_point) options.on_point(out.points[i]);
   });
 
-  if (options.track) {
-    for (int l = 0; l < lines; ++l) {
-      const AnalysisResult* previous = nullptr;
-      for (int i = l * per_line; i < std::min(n, (l + 1) * per_line); ++i) {
-        AnalysisResult& r = out.points[i].result;
-        if (!r.ok()) continue;
-        if (previous) CrossCheckLabels(*previous, &r);
-        previous = &r;
-      }
-    }
-  }
+  if (options.track) CrossCheckSweep(spec, &out);
   out.seconds = Since(t0);
   return out;
+}
+
+CaseSource ReadCaseSource(const std::string& path, const std::vector<std::string>& sets,
+                          Case* base) {
+  Case c = LoadCase(path, sets);  // LoadCase's errors for a missing or bad file
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw InputError(path, "", "cannot read the case file");
+  if (base) *base = std::move(c);
+  return {text.str(), path, sets};
+}
+
+Case LoadSweepPointCase(const CaseSource& source, const std::vector<std::string>& overrides,
+                        const CaseCheck& check) {
+  std::vector<std::string> sets = source.sets;
+  sets.insert(sets.end(), overrides.begin(), overrides.end());
+  try {
+    return ParseCase(source.text, source.path, sets, check);
+  } catch (const InputError& e) {
+    std::string point;
+    for (const auto& o : overrides) point += (point.empty() ? "" : ", ") + o;
+    if (point.empty()) throw;
+    throw InputError(e.where(), e.key(), e.message() + " (sweep point: " + point + ")");
+  }
 }
 
 }  // namespace rotoraero

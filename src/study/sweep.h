@@ -6,10 +6,13 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "blade/case.h"
+#include "blade/case_file.h"
+#include "fem/structure.h"
 #include "io/sweep_spec.h"
 #include "solve/analysis.h"
 
@@ -55,6 +58,50 @@ struct SweepResult {
 // finished points are kept.
 SweepResult RunSweep(const std::function<Case(const std::vector<std::string>&)>& load,
                      const SweepSpec& spec, const SweepOptions& options = {});
+
+// The steps of RunSweep, for a sweep whose points are evaluated elsewhere (the Python
+// package's Dask sweep, python/rotoraero/_sweep.py): PrepareSweep, then EvaluateSweepPoint
+// for each point (on any machine: the point's case travels as a CaseSource), then
+// CrossCheckSweep. The result equals RunSweep's, timing fields aside.
+
+// Every point of `spec` with its case loaded (so validated), nothing computed; throws
+// InputError as RunSweep.
+SweepResult PrepareSweep(const std::function<Case(const std::vector<std::string>&)>& load,
+                         const SweepSpec& spec);
+
+// The elastic blade's structure for the points of one line, or std::nullopt (rigid flap;
+// or it failed: *error says why, "structure: ...").
+std::optional<Structure> BuildSweepStructure(const Case& c, std::string* error);
+
+// Analyses p->input at its flight.mu into p->result and p->seconds. `structure` is the
+// line's (BuildSweepStructure); if it is null an elastic point fails with
+// `structure_error`. Never throws: an exception of the analysis makes a failed point.
+void EvaluateSweepPoint(SweepPointResult* p, const Structure* structure,
+                        const std::string& structure_error, int tip_points = 73);
+
+// SweepOptions::track: each point's labels cross-checked against the previous converged
+// point of its line (CrossCheckLabels).
+void CrossCheckSweep(const SweepSpec& spec, SweepResult* r);
+
+// A case as data rather than a path, as a distributed sweep sends it to its workers: the
+// text of the case file, the path that names it in messages (its stem is the default case
+// name) and the --set overrides. A case file reads no other file, so this is all of it.
+struct CaseSource {
+  std::string text;
+  std::string path;
+  std::vector<std::string> sets;
+};
+
+// Reads `path` into a CaseSource; the case (with `sets`) is loaded and validated first,
+// with LoadCase's errors, and returned in *base if given.
+CaseSource ReadCaseSource(const std::string& path, const std::vector<std::string>& sets,
+                          Case* base = nullptr);
+
+// The case of a sweep point: the source's text with its sets and then the point's
+// `overrides`, checked by `check`. An InputError caused at a point names it
+// ("... (sweep point: flight.mu=0.3, blade.x_I=-0.05)").
+Case LoadSweepPointCase(const CaseSource& source, const std::vector<std::string>& overrides,
+                        const CaseCheck& check = nullptr);
 
 // Runs fn(0), ..., fn(n-1) on `jobs` threads (jobs <= 1: on the caller's thread), the
 // indices handed out in increasing order. The first exception (lowest index) is

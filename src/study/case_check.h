@@ -1,0 +1,33 @@
+// The checks of a case that need its models, shared by the CLI (apps/commands.cc) and the
+// Python package (python/): run by LoadCase as part of validation, so a problem names the
+// key's file and line (or --set) before any work.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "blade/case.h"
+#include "blade/case_file.h"
+#include "fem/structure.h"
+
+namespace rotoraero {
+
+// What a command does with a case.
+enum class CaseUse { kModes, kTrim, kAnalysis };
+
+// The frequency targets reachable, the structural eigenproblem sound, air for a trim, a
+// flap frequency a trim accepts, and a stable RK4 step. `structure` receives the elastic
+// blade's model, built once; `warning`, if given, a warning to print before the work (an
+// RK4 step within the stability limit that still damps the basis's highest mode
+// noticeably).
+CaseCheck ModelCheck(CaseUse use, std::optional<Structure>* structure = nullptr,
+                     std::string* warning = nullptr);
+
+// ModelCheck for a command that needs the elastic-blade model (modes, trim).
+CaseCheck ElasticModelCheck(CaseUse use, std::optional<Structure>* structure = nullptr);
+
+// A warning for a model whose analysis takes minutes ("" if none): too many elements in
+// nodal coordinates or too many degrees of freedom.
+std::string SizeWarning(const Case& c, const Structure& s);
+
+}  // namespace rotoraero
