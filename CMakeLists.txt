@@ -33,7 +33,8 @@ find_package(fmt CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
 # The Python package (python/, docs/python.md): pybind11 and Debian's /usr/bin/python3
-# (not a pyenv or virtualenv python3 first on PATH), on when pybind11 is found.
+# (not a pyenv or virtualenv python3 first on PATH), on when pybind11 is found (off by
+# default in a sanitized build: /usr/bin/python3 cannot load an ASan extension).
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python of the rotoraero package")
 endif()
@@ -42,7 +43,7 @@ set(PYBIND11_FINDPYTHON ON)
 if(Python3_FOUND)
   find_package(pybind11 2.10 CONFIG QUIET)
 endif()
-if(pybind11_FOUND)
+if(pybind11_FOUND AND NOT ROTORAERO_SANITIZE)
   option(ROTORAERO_BUILD_PYTHON "Build the Python package (python/)" ON)
 else()
   option(ROTORAERO_BUILD_PYTHON "Build the Python package (python/)" OFF)

@@ -4,7 +4,8 @@
 set -euo pipefail
 pkgs=(g++ cmake ninja-build pkg-config libeigen3-dev libsundials-dev libcli11-dev
       libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev
-      libbenchmark-dev gnuplot-nox)
+      libbenchmark-dev gnuplot-nox
+      pybind11-dev python3-dev python3-numpy python3-distributed python3-pytest)
 if [ "${1:-}" = "--fuzz" ]; then
   pkgs+=(clang-14 libclang-rt-14-dev libfuzzer-14-dev python3)
 elif [ $# -gt 0 ]; then
