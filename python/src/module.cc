@@ -492,10 +492,12 @@ PYBIND11_MODULE(_core, m) {
           py::gil_scoped_release release;
           SweepPointResult p;
           p.point.index = index;
-          p.input = LoadSweepPointCase({text, path, sets}, overrides, ModelCheck(CaseUse::kAnalysis));
-          std::string error;
-          std::optional<Structure> s = BuildSweepStructure(p.input, &error);
-          EvaluateSweepPoint(&p, s ? &*s : nullptr, error, tip_points);
+          // The structure the model check builds (BuildStructure, as the sweep's line
+          // structure; a failure would have been an InputError at PrepareSweep).
+          std::optional<Structure> s;
+          p.input = LoadSweepPointCase({text, path, sets}, overrides,
+                                       ModelCheck(CaseUse::kAnalysis, &s));
+          EvaluateSweepPoint(&p, s ? &*s : nullptr, "", tip_points);
           bytes = SerializeSweepPoint(p);
         }
         return py::bytes(bytes);

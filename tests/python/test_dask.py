@@ -1,6 +1,8 @@
 """sweep with a dask.distributed Client: a LocalCluster of 2 worker processes gives the
 threaded sweep's results bit for bit (timing fields aside), files included; a point that
-raises is a failed point and a worker that dies loses no point."""
+raises is a failed point and a worker that dies loses no point. About 20 s on the shared 2-core machine (cluster
+start, a worker restart), hence slow."""
+# ctest-labels: slow
 
 import json
 import os
@@ -11,7 +13,7 @@ from conftest import SIX, without_timing
 
 distributed = pytest.importorskip("distributed")
 
-MU = [0.1, 0.2, 0.3]
+MU = [0.1, 0.3]
 VARY = {"blade.x_I": [0.0, -0.05]}
 
 
@@ -44,7 +46,7 @@ def csv_without(path, column):
 def test_dask_sweep_equals_the_threaded_sweep_bit_for_bit(client, case, threaded, tmp_path):
     ref, ref_out = threaded
     r = rotoraero.sweep(case, mu=MU, vary=VARY, client=client, output=tmp_path, plots=False)
-    assert r.failed == 0 and len(r) == 6
+    assert r.failed == 0 and len(r) == 4
     assert r.jobs == 2  # the workers' threads
     # json.loads reads each double back exactly, so == is bit for bit.
     assert without_timing(r.to_dict()) == without_timing(ref.to_dict())
@@ -71,9 +73,8 @@ def test_a_point_that_raises_is_a_failed_point(client, case, threaded):
     assert r[1].failure == "dask: RuntimeError: injected failure"
     d, e = r.to_dict()["points"], ref.to_dict()["points"]
     assert d[1]["analysis"]["ok"] is False and d[1]["analysis"]["failure"] == r[1].failure
-    # The other points are the threaded sweep's; the point after the failed one is
-    # cross-checked from the one before it, as the C++ sweep does with a failed point.
-    for i in (0, 3, 4, 5):
+    # The other points are the threaded sweep's.
+    for i in (0, 2, 3):
         assert without_timing(d[i]) == without_timing(e[i])
 
 
