@@ -26,8 +26,9 @@ class RotoraeroWarning(UserWarning):
 
 
 def _warn(text: str) -> None:
-    if text:
-        warnings.warn(text, RotoraeroWarning, stacklevel=3)
+    """Each line of `text` as a RotoraeroWarning."""
+    for line in text.splitlines():
+        warnings.warn(line, RotoraeroWarning, stacklevel=3)
 
 
 def _value_text(value: OverrideValue) -> str:
@@ -170,8 +171,9 @@ def modes(case: Union[Case, str, os.PathLike], count: int = 10, uncoupled: bool 
     """The first `count` rotating modes at a root pitch `collective_deg` (degrees, in
     [-45, 45]); uncoupled: flap, lag and torsion blocks solved separately. Elastic-blade
     cases only (as the CLI)."""
-    return Modes(_core.modes(_as_case(case)._core, int(count), bool(uncoupled),
-                             float(collective_deg)))
+    m = _core.modes(_as_case(case)._core, int(count), bool(uncoupled), float(collective_deg))
+    _warn(m.warning)
+    return Modes(m)
 
 
 class Trim:

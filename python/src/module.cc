@@ -61,6 +61,7 @@ void CheckNumber(const char* name, double v, double lo, double hi) {
 
 struct PyModes {
   std::string json;
+  std::string warning;  // SizeWarning, as the CLI prints it
 };
 
 struct PyTrim {
@@ -173,7 +174,9 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("text"), py::arg("path"), py::arg("sets"));
 
-  py::class_<PyModes>(m, "Modes").def_readonly("json", &PyModes::json);
+  py::class_<PyModes>(m, "Modes")
+      .def_readonly("json", &PyModes::json)
+      .def_readonly("warning", &PyModes::warning);
   m.def(
       "modes",
       [](const PyCase& pc, int count, bool uncoupled, double collective_deg) {
@@ -187,7 +190,7 @@ PYBIND11_MODULE(_core, m) {
         Case c = Checked(pc, ElasticModelCheck(CaseUse::kModes, &s));
         ModeSet set = ComputeModes(s->mesh, {.uncoupled = uncoupled,
                                              .theta = collective_deg * kDegToRad});
-        return PyModes{Dump(ModesJson(c.name, *s, set, opt))};
+        return PyModes{Dump(ModesJson(c.name, *s, set, opt)), SizeWarning(c, *s)};
       },
       py::arg("case"), py::arg("count"), py::arg("uncoupled"), py::arg("collective_deg"));
 
@@ -346,7 +349,10 @@ PYBIND11_MODULE(_core, m) {
           r = std::make_shared<AnalysisResult>(c.model.type == ModelType::kRigidFlap
                                                    ? AnalyzeRigidFlap(c, m)
                                                    : Analyze(c, *s, m));
-          if (s && warning.empty()) warning = SizeWarning(c, *s);
+          if (s) {
+            const std::string size = SizeWarning(c, *s);  // as the CLI, after the RK4 one
+            if (!size.empty()) warning += (warning.empty() ? "" : "\n") + size;
+          }
         }
         return py::make_tuple(PyAnalysis{name, r}, warning);
       },
