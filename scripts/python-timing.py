@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Wall times of the Python package against the CLI (docs/python.md, "Cost"): one
 analysis through rotoraero.analyze in a running interpreter against `rotoraero analyze
 --format json` (a process: start, case read, the same analysis, JSON), and one sweep as

@@ -8,7 +8,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <list>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -113,6 +115,45 @@ py::dict Iteration(const QuasilinearizationIteration& it) {
   d["steps"] = it.steps;
   d["seconds"] = it.seconds;
   return d;
+}
+
+// The structure of a sweep line on a worker, kept for the line's next points: a worker
+// process evaluates many points, and the structure (targets solved, mesh built: about
+// 0.2 s for the stiff in-plane blade) depends on the case, not on flight.mu. Keyed by
+// the source and the overrides other than flight.mu; BuildSweepStructure is
+// deterministic, so a point's result does not depend on which worker had it cached.
+std::shared_ptr<const Structure> LineStructure(const std::string& text, const std::string& path,
+                                               const std::vector<std::string>& sets,
+                                               const std::vector<std::string>& overrides,
+                                               const Case& c, std::string* error) {
+  static std::mutex mutex;
+  struct Entry {
+    std::string key;
+    std::shared_ptr<const Structure> structure;
+    std::string error;
+  };
+  static std::list<Entry> cache;  // most recent first
+  constexpr size_t kEntries = 4;
+  std::string key = path + '\n' + text;
+  for (const std::string& o : sets) key += '\n' + o;
+  key += "\n--";
+  for (const std::string& o : overrides)
+    if (o.rfind("flight.mu=", 0) != 0) key += '\n' + o;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (auto it = cache.begin(); it != cache.end(); ++it)
+      if (it->key == key) {
+        cache.splice(cache.begin(), cache, it);
+        *error = it->error;
+        return it->structure;
+      }
+  }
+  std::optional<Structure> s = BuildSweepStructure(c, error);
+  auto built = s ? std::make_shared<const Structure>(std::move(*s)) : nullptr;
+  std::lock_guard<std::mutex> lock(mutex);
+  cache.push_front({key, built, *error});
+  if (cache.size() > kEntries) cache.pop_back();
+  return built;
 }
 
 }  // namespace
@@ -488,7 +529,8 @@ PYBIND11_MODULE(_core, m) {
       py::arg("case"), py::arg("spec"));
 
   // The work of one point on a worker: its case from the source text (nothing read from
-  // disk), its structure, its analysis; the result as bytes (study/sweep_transport.h).
+  // disk; checked with the CLI's model checks by prepare_sweep on the client), the
+  // structure of its line, its analysis; the result as bytes (study/sweep_transport.h).
   m.def(
       "evaluate_point",
       [](const std::string& text, const std::string& path, const std::vector<std::string>& sets,
@@ -498,12 +540,11 @@ PYBIND11_MODULE(_core, m) {
           py::gil_scoped_release release;
           SweepPointResult p;
           p.point.index = index;
-          // The structure the model check builds (BuildStructure, as the sweep's line
-          // structure; a failure would have been an InputError at PrepareSweep).
-          std::optional<Structure> s;
-          p.input = LoadSweepPointCase({text, path, sets}, overrides,
-                                       ModelCheck(CaseUse::kAnalysis, &s));
-          EvaluateSweepPoint(&p, s ? &*s : nullptr, "", tip_points);
+          p.input = LoadSweepPointCase({text, path, sets}, overrides);
+          std::string error;
+          std::shared_ptr<const Structure> s = LineStructure(text, path, sets, overrides,
+                                                             p.input, &error);
+          EvaluateSweepPoint(&p, s.get(), error, tip_points);
           bytes = SerializeSweepPoint(p);
         }
         return py::bytes(bytes);

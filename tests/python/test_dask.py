@@ -1,8 +1,7 @@
 """sweep with a dask.distributed Client: a LocalCluster of 2 worker processes gives the
 threaded sweep's results bit for bit (timing fields aside), files included; a point that
-raises is a failed point and a worker that dies loses no point. About 20 s on the shared 2-core machine (cluster
-start, a worker restart), hence slow."""
-# ctest-labels: slow
+raises is a failed point and a worker that dies loses no point. 12 to 18 s on the shared 2-core machine (the
+cluster's start and a worker's restart dominate)."""
 
 import json
 import os
