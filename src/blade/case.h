@@ -64,6 +64,10 @@ enum class Coordinates { kModal, kNodal };
 enum class JacobianMethod { kAutomatic, kFiniteDifference };
 enum class Integrator { kAdams, kRk4 };
 enum class FloquetAlgorithm { kSinglePass, kNPass };
+// How each quasilinearization iteration solves its linear periodic problem
+// (docs/solvers.md): Magnus propagators over the tabulated B, f, or the paper's
+// integration of Eqs. (6) and (11) with `integrator`.
+enum class SolutionMethod { kPropagator, kIntegrate };
 
 // [solution]
 struct SolutionOptions {
@@ -85,6 +89,8 @@ struct SolutionOptions {
   // Linearization samples per period (0: evaluate the Jacobians wherever the integrator
   // asks, as Celi & Friedmann; N: tabulate at N azimuths, trigonometric interpolation).
   int samples = 64;
+  // kPropagator with samples = 0 evaluates the model at the propagators' Gauss points.
+  SolutionMethod method = SolutionMethod::kPropagator;
 };
 
 // [trim]

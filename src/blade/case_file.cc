@@ -563,6 +563,9 @@ const std::vector<Field>& Schema() {
       IntegerField("solution.ql_max_iterations",
                    [](Case& c) { return &c.solution.ql_max_iterations; }),
       IntegerField("solution.samples", [](Case& c) { return &c.solution.samples; }),
+      EnumField<SolutionMethod>("solution.method", [](Case& c) { return &c.solution.method; },
+                                {{"propagator", SolutionMethod::kPropagator},
+                                 {"integrate", SolutionMethod::kIntegrate}}),
       NumberField("trim.tolerance", [](Case& c) { return &c.trim.tolerance; }),
       IntegerField("trim.max_iterations", [](Case& c) { return &c.trim.max_iterations; }),
   };

@@ -80,6 +80,9 @@ std::vector<FloquetExponent> CharacteristicExponents(const Eigen::MatrixXd& tran
   if (solver.info() != Eigen::Success) return exponents;
   const Eigen::VectorXcd values = solver.eigenvalues();
   const Eigen::MatrixXcd vectors = solver.eigenvectors();
+  // Round-off floor of the multipliers: a backward error of about n u |Phi| in Phi.
+  const double floor = static_cast<double>(transition.rows()) *
+                       std::numeric_limits<double>::epsilon() * transition.norm();
   for (int i = 0; i < values.size(); ++i) {
     FloquetExponent e;
     e.multiplier = values[i];
@@ -88,6 +91,7 @@ std::vector<FloquetExponent> CharacteristicExponents(const Eigen::MatrixXd& tran
     e.omega = std::arg(values[i]) / (2.0 * kPi);
     if (e.omega <= -0.5) e.omega += 1.0;
     e.eigenvector = vectors.col(i).normalized();
+    e.trusted = floor < FloquetExponent::kTrustedZetaError * 2.0 * kPi * std::abs(values[i]);
     exponents.push_back(std::move(e));
   }
   std::stable_sort(exponents.begin(), exponents.end(),

@@ -35,6 +35,11 @@ struct FloquetExponent {
   double zeta = 0.0;                // damping, per rev: stable if < 0
   double omega = 0.0;               // frequency mod 1, per rev
   Eigen::VectorXcd eigenvector;     // Phi v = Lambda v, |v| = 1
+  // False when round-off in Phi alone could move zeta by more than kTrustedZetaError:
+  // n u |Phi|_F / (2 pi |Lambda|) > kTrustedZetaError (u the unit round-off; a heavily
+  // damped mode's multiplier is lost against the dominant ones, docs/solvers.md).
+  bool trusted = true;
+  static constexpr double kTrustedZetaError = 1e-6;
   std::complex<double> exponent() const { return {zeta, omega}; }
   bool is_real() const { return multiplier.imag() == 0.0; }
 };

@@ -12,6 +12,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/constants.h"
+#include "solve/propagator.h"
 
 namespace rotoraero {
 
@@ -181,20 +182,21 @@ std::vector<Track> StartTracks(const Eigen::MatrixXd& A0, const ModeReference& r
   return tracks;
 }
 
-// Step 3's propagators: fourth-order Magnus on K intervals with two Gauss points each,
-//   Omega = h/2 (A1 + A2) + sqrt(3)/12 h^2 [A2, A1]   (Blanes et al., Phys. Rep. 470, 2009),
-// for B0 + s (B(psi) - B0).
+// Step 3's propagators: fourth-order Magnus on K intervals with two Gauss points each
+// (solve/propagator.h, docs/solvers.md Eq. P1), for B0 + s (B(psi) - B0).
 class Monodromy {
  public:
   Monodromy(const PeriodicInterpolant& B, const Eigen::MatrixXd& B0, int n)
       : n_(n), k_(B.samples()), h_(2.0 * kPi / k_), B0_(B0) {
     Eigen::VectorXd entries;
-    const double c = std::sqrt(3.0) / 6.0;
-    for (int k = 0; k < k_; ++k)
-      for (double offset : {0.5 - c, 0.5 + c}) {
-        B.Evaluate((k + offset) * h_, &entries, nullptr);
+    for (int k = 0; k < k_; ++k) {
+      double psi[2];
+      GaussPoints(k, k_, &psi[0], &psi[1]);
+      for (double p : psi) {
+        B.Evaluate(p, &entries, nullptr);
         d_.push_back(Eigen::Map<const Eigen::MatrixXd>(entries.data(), n_, n_) - B0_);
       }
+    }
   }
   int intervals() const { return k_; }
   // exp(Omega_k) at s, k = 0..K-1.
@@ -202,9 +204,7 @@ class Monodromy {
     std::vector<Eigen::MatrixXd> e(k_);
     for (int k = 0; k < k_; ++k) {
       const Eigen::MatrixXd a1 = B0_ + s * d_[2 * k], a2 = B0_ + s * d_[2 * k + 1];
-      const Eigen::MatrixXd omega =
-          0.5 * h_ * (a1 + a2) + std::sqrt(3.0) / 12.0 * h_ * h_ * (a2 * a1 - a1 * a2);
-      e[k] = omega.exp();
+      e[k] = MagnusExponent(a1, a2, h_).exp();
     }
     return e;
   }

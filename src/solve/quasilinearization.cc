@@ -11,6 +11,7 @@
 
 #include "core/constants.h"
 #include "core/error.h"
+#include "solve/propagator.h"
 
 namespace rotoraero {
 
@@ -22,6 +23,14 @@ void QuasilinearizationOptions::Validate() const {
   if (!(response_samples >= 8 && response_samples <= 4096))
     throw InputError("", "solution.response_samples",
                      fmt::format("must be in [8, 4096], got {}", response_samples));
+  const int stored = samples > 0 ? samples : response_samples;
+  if (intervals < 0 || (intervals > 0 && intervals % stored != 0))
+    throw InputError("", "intervals",
+                     fmt::format("must be 0 or a multiple of the response samples ({}), got {}",
+                                 stored, intervals));
+  if (!(propagator_accuracy > 0.0))
+    throw InputError("", "propagator_accuracy",
+                     fmt::format("must be > 0, got {}", propagator_accuracy));
   if (!(tolerance > 0.0)) {
     throw InputError("", "solution.ql_tolerance", fmt::format("must be > 0, got {}", tolerance));
   }
@@ -40,11 +49,14 @@ QuasilinearizationOptions QuasilinearizationOptionsFrom(const SolutionOptions& s
   options.tolerance = solution.ql_tolerance;
   options.max_iterations = solution.ql_max_iterations;
   options.samples = solution.samples;
+  options.method = solution.method;
   return options;
 }
 
 namespace {
 
+// Largest number of propagator intervals the step doubling tries.
+constexpr int kMaxPropagatorIntervals = 16384;
 
 // The linear system of iteration k, Eq. (6): q' = B^k(psi) q + f^k(psi), built from F
 // and its Jacobians about q^k(psi), q^k'(psi) (zero if `about` is empty); with
@@ -143,6 +155,63 @@ double RelativeChange(const PeriodicInterpolant& a, const PeriodicInterpolant& b
   return diff / (size + floor);
 }
 
+// The largest change of the trusted exponents of `fine` against their nearest in
+// `coarse` (branch-free distance, as ExponentChange).
+double TrustedExponentChange(const std::vector<FloquetExponent>& fine,
+                             const std::vector<FloquetExponent>& coarse) {
+  double worst = 0.0;
+  for (const FloquetExponent& a : fine) {
+    if (!a.trusted) continue;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const FloquetExponent& b : coarse)
+      if (a.multiplier != 0.0 && b.multiplier != 0.0)
+        nearest = std::min(nearest, std::abs(std::log(a.multiplier / b.multiplier)) / (2.0 * kPi));
+    worst = std::max(worst, nearest);
+  }
+  return worst;
+}
+
+// One linear periodic problem q' = B q + f solved from K propagators: Phi(2 pi) and its
+// exponents, q(0) from Eq. (16) and q at the K + 1 interval ends.
+struct PropagatorSolution {
+  std::string failure;
+  FloquetResult floquet;
+  std::vector<Eigen::VectorXd> q;  // q(2 pi k / K), k = 0..K
+};
+
+PropagatorSolution SolveByPropagators(const LinearFunction& Bf, int n, int intervals,
+                                      double sigma_floor) {
+  PropagatorSolution out;
+  const Propagators p = ComputePropagators(Bf, n, intervals, true);
+  out.floquet.rhs_evaluations = 2L * intervals;
+  out.floquet.steps = intervals;
+  out.floquet.transition = p.Monodromy();
+  if (!out.floquet.transition.allFinite()) {
+    out.failure = "Floquet (propagators): the transition matrix is not finite";
+    return out;
+  }
+  out.floquet.exponents = CharacteristicExponents(out.floquet.transition);
+  if (static_cast<int>(out.floquet.exponents.size()) != n) {
+    out.failure = "Floquet (propagators): the eigen-decomposition of the transition matrix failed";
+    return out;
+  }
+  out.floquet.success = true;
+  // qbar(2 pi) from qbar(0) = 0 (Eq. P4), then Eq. (16).
+  const Eigen::VectorXd qbar = p.March(Eigen::VectorXd::Zero(n)).back();
+  const Eigen::MatrixXd I_minus_phi = Eigen::MatrixXd::Identity(n, n) - out.floquet.transition;
+  const double sigma_min = Eigen::JacobiSVD<Eigen::MatrixXd>(I_minus_phi).singularValues()(n - 1);
+  if (!(sigma_min > sigma_floor)) {
+    out.failure = fmt::format(
+        "I - Phi(2 pi) is singular (smallest singular value {:.3g} <= {:.3g}, the accuracy of "
+        "Phi): a Floquet multiplier is 1, the linearized system has no isolated periodic "
+        "solution",
+        sigma_min, sigma_floor);
+    return out;
+  }
+  out.q = p.March(Eigen::PartialPivLU<Eigen::MatrixXd>(I_minus_phi).solve(qbar));
+  return out;
+}
+
 }  // namespace
 
 QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
@@ -168,6 +237,7 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
   floquet_options.ode = ode;
   floquet_options.algorithm = options.floquet;
   const double period = 2.0 * kPi;
+  int intervals = options.intervals;  // propagator method; 0: chosen at the first iteration
 
   for (int k = 0; k < options.max_iterations; ++k) {
     const auto start = std::chrono::steady_clock::now();
@@ -183,64 +253,109 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
       if (!failure.empty()) report.message = fmt::format("iteration {}: {}", k, failure);
     };
 
-    // Phi^k(2 pi) of Eq. (9), Eqs. (10)-(14).
-    Eigen::VectorXd f_unused;
-    FloquetResult floquet =
-        ComputeFloquet([&](double psi, Eigen::MatrixXd* B) { linear.Evaluate(psi, B, &f_unused); },
-                       n, floquet_options);
-    it.function_evaluations += floquet.rhs_evaluations;
-    it.steps += floquet.steps;
-    if (!floquet.success) {
-      finish(floquet.message);
-      return report;
-    }
-    it.exponents = floquet.exponents;
-
-    // Eq. (6): q' = B^k q + f^k.
-    Eigen::MatrixXd B(n, n);
-    Eigen::VectorXd f(n);
-    OdeRhs rhs = [&](double psi, const Eigen::Ref<const Eigen::VectorXd>& q,
-                     Eigen::Ref<Eigen::VectorXd> qdot) {
-      linear.Evaluate(psi, &B, &f);
-      qdot.noalias() = B * q;
-      qdot += f;
-    };
-    // qbar^k: Eq. (6) from qbar(0) = 0.
-    const OdeResult qbar = Integrate(rhs, 0.0, period, Eigen::VectorXd::Zero(n), {}, ode);
-    it.function_evaluations += qbar.summary.rhs_evaluations;
-    it.steps += qbar.summary.steps;
-    if (!qbar.summary.success) {
-      finish("particular solution: " + qbar.summary.message);
-      return report;
-    }
-    // Eq. (16): [I - Phi^k(2 pi)] q^{k+1}(0) = qbar^k(2 pi). Phi carries an integration
-    // error of ~10-100 e_R: a smaller singular value of I - Phi (a multiplier at 1) leaves
-    // q^{k+1}(0) undetermined.
-    const Eigen::MatrixXd I_minus_phi = Eigen::MatrixXd::Identity(n, n) - floquet.transition;
-    const double sigma_min = Eigen::JacobiSVD<Eigen::MatrixXd>(I_minus_phi).singularValues()(n - 1);
-    const double sigma_floor = std::min(100.0 * options.ode.tolerance, 1e-2);
-    if (!(sigma_min > sigma_floor)) {
-      finish(fmt::format(
-          "I - Phi(2 pi) is singular (smallest singular value {:.3g} <= {:.3g}, the integration "
-          "error of Phi): a Floquet multiplier is 1, the linearized system has no isolated "
-          "periodic solution",
-          sigma_min, sigma_floor));
-      return report;
-    }
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(I_minus_phi);
-    const Eigen::VectorXd q0 = lu.solve(qbar.x_final);
-    // q^{k+1}(psi): Eq. (6) from q^{k+1}(0), stored (dense output at equally spaced
-    // azimuths) for the next linearization.
-    OdeResult next = Integrate(rhs, 0.0, period, q0, output_psi, ode);
-    it.function_evaluations += next.summary.rhs_evaluations;
-    it.steps += next.summary.steps;
-    if (!next.summary.success) {
-      finish("periodic response: " + next.summary.message);
-      return report;
-    }
-
+    FloquetResult floquet;
     Eigen::MatrixXd samples(n, stored);
-    for (int j = 0; j < stored; ++j) samples.col(j) = next.x[j];
+    if (options.method == SolutionMethod::kPropagator) {
+      const LinearFunction Bf = [&](double psi, Eigen::MatrixXd* B, Eigen::VectorXd* f) {
+        Eigen::VectorXd unused;
+        linear.Evaluate(psi, B, f ? f : &unused);
+      };
+      const double sigma_floor = std::min(100.0 * options.propagator_accuracy, 1e-2);
+      auto solve = [&](int K) {
+        it.steps += K;
+        it.function_evaluations += 2L * K;
+        return SolveByPropagators(Bf, n, K, sigma_floor);
+      };
+      PropagatorSolution solution;
+      if (intervals > 0) {
+        solution = solve(intervals);
+      } else {
+        // Step doubling at the first iteration (docs/solvers.md, "Number of intervals"):
+        // fourth order, so the error of the finer solution is about 1/15 of the change.
+        int K = stored;
+        PropagatorSolution coarse = solve(K);
+        solution = coarse;
+        while (coarse.failure.empty() && K < kMaxPropagatorIntervals) {
+          solution = solve(2 * K);
+          K *= 2;
+          if (!solution.failure.empty()) break;
+          const double dq = (solution.q.front() - coarse.q.front()).lpNorm<Eigen::Infinity>() /
+                            (solution.q.front().lpNorm<Eigen::Infinity>() + options.ode.tolerance);
+          const double de =
+              TrustedExponentChange(solution.floquet.exponents, coarse.floquet.exponents);
+          if (std::max(dq, de) / 15.0 <= options.propagator_accuracy) break;
+          coarse = std::move(solution);
+        }
+        intervals = K;
+      }
+      it.intervals = intervals;
+      floquet = std::move(solution.floquet);
+      if (!solution.failure.empty()) {
+        finish(solution.failure);
+        return report;
+      }
+      it.exponents = floquet.exponents;
+      const int every = intervals / stored;
+      for (int j = 0; j < stored; ++j) samples.col(j) = solution.q[j * every];
+    } else {
+      // Phi^k(2 pi) of Eq. (9), Eqs. (10)-(14).
+      Eigen::VectorXd f_unused;
+      floquet =
+          ComputeFloquet([&](double psi, Eigen::MatrixXd* B) { linear.Evaluate(psi, B, &f_unused); },
+                         n, floquet_options);
+      it.function_evaluations += floquet.rhs_evaluations;
+      it.steps += floquet.steps;
+      if (!floquet.success) {
+        finish(floquet.message);
+        return report;
+      }
+      it.exponents = floquet.exponents;
+
+      // Eq. (6): q' = B^k q + f^k.
+      Eigen::MatrixXd B(n, n);
+      Eigen::VectorXd f(n);
+      OdeRhs rhs = [&](double psi, const Eigen::Ref<const Eigen::VectorXd>& q,
+                       Eigen::Ref<Eigen::VectorXd> qdot) {
+        linear.Evaluate(psi, &B, &f);
+        qdot.noalias() = B * q;
+        qdot += f;
+      };
+      // qbar^k: Eq. (6) from qbar(0) = 0.
+      const OdeResult qbar = Integrate(rhs, 0.0, period, Eigen::VectorXd::Zero(n), {}, ode);
+      it.function_evaluations += qbar.summary.rhs_evaluations;
+      it.steps += qbar.summary.steps;
+      if (!qbar.summary.success) {
+        finish("particular solution: " + qbar.summary.message);
+        return report;
+      }
+      // Eq. (16): [I - Phi^k(2 pi)] q^{k+1}(0) = qbar^k(2 pi). Phi carries an integration
+      // error of ~10-100 e_R: a smaller singular value of I - Phi (a multiplier at 1) leaves
+      // q^{k+1}(0) undetermined.
+      const Eigen::MatrixXd I_minus_phi = Eigen::MatrixXd::Identity(n, n) - floquet.transition;
+      const double sigma_min = Eigen::JacobiSVD<Eigen::MatrixXd>(I_minus_phi).singularValues()(n - 1);
+      const double sigma_floor = std::min(100.0 * options.ode.tolerance, 1e-2);
+      if (!(sigma_min > sigma_floor)) {
+        finish(fmt::format(
+            "I - Phi(2 pi) is singular (smallest singular value {:.3g} <= {:.3g}, the integration "
+            "error of Phi): a Floquet multiplier is 1, the linearized system has no isolated "
+            "periodic solution",
+            sigma_min, sigma_floor));
+        return report;
+      }
+      const Eigen::PartialPivLU<Eigen::MatrixXd> lu(I_minus_phi);
+      const Eigen::VectorXd q0 = lu.solve(qbar.x_final);
+      // q^{k+1}(psi): Eq. (6) from q^{k+1}(0), stored (dense output at equally spaced
+      // azimuths) for the next linearization.
+      OdeResult next = Integrate(rhs, 0.0, period, q0, output_psi, ode);
+      it.function_evaluations += next.summary.rhs_evaluations;
+      it.steps += next.summary.steps;
+      if (!next.summary.success) {
+        finish("periodic response: " + next.summary.message);
+        return report;
+      }
+
+      for (int j = 0; j < stored; ++j) samples.col(j) = next.x[j];
+    }
     PeriodicInterpolant response(samples);
     it.response_change = RelativeChange(response, current, options.ode.tolerance);
     if (!report.history.empty()) {

@@ -4,7 +4,8 @@
 //   f^k = [I - dF/dq']^{-1} (F^k - dF/dq q^k - dF/dq' q^k'),          Eqs. (6)-(8)
 // Phi^k(2 pi) of q' = B^k q (single or n pass, Eqs. 9-14), qbar^k from q' = B^k q + f^k,
 // qbar(0) = 0, then [I - Phi^k(2 pi)] q^{k+1}(0) = qbar^k(2 pi) (Eq. 16) and q^{k+1}(psi)
-// from q' = B^k q + f^k over one period. Start: q^0 = 0 (rigid blade).
+// from q' = B^k q + f^k over one period; or all three from one set of Magnus
+// propagators (method kPropagator). Start: q^0 = 0 (rigid blade).
 // Derivation and stopping test: docs/solvers.md.
 #pragma once
 
@@ -41,6 +42,16 @@ struct QuasilinearizationOptions {
   // response at the samples comes from the integrator's dense output). With samples > 0
   // the response uses the same azimuths.
   int response_samples = 128;
+  // kIntegrate: Phi^k by `floquet` and the responses by `ode` (Celi & Friedmann).
+  // kPropagator: Magnus propagators over B^k, f^k (solve/propagator.h, docs/solvers.md
+  // "Propagator method"), B^k and f^k from the table (samples > 0) or from the model at
+  // the Gauss points (samples = 0). The number of intervals is chosen at the first
+  // iteration by step doubling from the number of stored response samples (estimated
+  // error of the exponents and of q(0) <= propagator_accuracy) unless `intervals` > 0
+  // fixes it (a multiple of the stored response samples).
+  SolutionMethod method = SolutionMethod::kIntegrate;
+  int intervals = 0;
+  double propagator_accuracy = 2e-7;
 
   void Validate() const;  // throws InputError
 };
@@ -58,6 +69,8 @@ struct QuasilinearizationIteration {
   long function_evaluations = 0;
   long model_evaluations = 0;  // PeriodicSystem::Evaluate calls
   long steps = 0;              // integrator steps, all integrations of the iteration
+                               // (propagator method: intervals, summed over the trials)
+  int intervals = 0;           // propagator method: intervals of the propagators used
   double seconds = 0.0;
 };
 

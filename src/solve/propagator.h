@@ -1,0 +1,47 @@
+// Piecewise propagators of a linear periodic system q' = B(psi) q + f(psi) over one
+// period (docs/solvers.md, "Propagator method", Eqs. P1-P5): on each of K equal intervals
+// the fourth-order Magnus exponent from B at the two Gauss points (Blanes, Casas, Oteo &
+// Ros, Phys. Rep. 470, 2009, Eq. 253; Iserles & Norsett, Phil. Trans. R. Soc. A 357,
+// 1999), and the interval's particular solution from the exponential of the augmented
+// matrix [[Omega, w], [0, 0]] (the same Magnus step for y = [q; 1]). The monodromy is the
+// product of the propagators (Hsu 1974's piecewise approximation of the transition matrix).
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "solve/floquet.h"
+
+namespace rotoraero {
+
+// B(psi) and f(psi); f may be null (homogeneous problem, f = 0).
+using LinearFunction = std::function<void(double psi, Eigen::MatrixXd* B, Eigen::VectorXd* f)>;
+
+// The fourth-order Magnus exponent of one interval of length h from B at its two Gauss
+// points t1 = (1/2 - sqrt(3)/6) h, t2 = (1/2 + sqrt(3)/6) h (Eq. P1):
+//   Omega = h/2 (A1 + A2) + sqrt(3)/12 h^2 [A2, A1].
+Eigen::MatrixXd MagnusExponent(const Eigen::MatrixXd& A1, const Eigen::MatrixXd& A2, double h);
+
+// The Gauss points of interval k of K over [0, 2 pi).
+void GaussPoints(int k, int intervals, double* psi1, double* psi2);
+
+struct Propagators {
+  std::vector<Eigen::MatrixXd> E;  // q(psi_{k+1}) = E_k q(psi_k) + g_k
+  std::vector<Eigen::VectorXd> g;  // empty for a homogeneous problem
+  int intervals() const { return static_cast<int>(E.size()); }
+  // Phi(2 pi) = E_{K-1} ... E_0 (Eq. P3).
+  Eigen::MatrixXd Monodromy() const;
+  // q(psi_k), k = 0..K (psi_K = 2 pi), from q(0) (Eq. P4).
+  std::vector<Eigen::VectorXd> March(const Eigen::VectorXd& q0) const;
+};
+
+// The K propagators (and particular increments if `forced`) of q' = B q + f, q of size n.
+Propagators ComputePropagators(const LinearFunction& Bf, int n, int intervals, bool forced);
+
+// Floquet analysis from K Magnus propagators: the transition matrix, its exponents
+// (with `trusted`, see floquet.h), rhs_evaluations = 2 K evaluations of B, steps = K.
+FloquetResult MagnusFloquet(const MatrixFunction& B, int n, int intervals);
+
+}  // namespace rotoraero
