@@ -18,6 +18,7 @@
 #include "io/analysis_report.h"
 #include "io/modes_report.h"
 #include "io/progress.h"
+#include "solve/quasilinearization.h"
 #include "io/table_writer.h"
 #include "io/sweep_spec.h"
 #include "model/blade_system.h"
@@ -281,6 +282,16 @@ void RegisterAnalyze(CLI::App& app) {
       r = AnalyzeRigidFlap(c, m);
     } else {
       WarnSize(c, *structure);
+      // A progress line per quasilinearization iteration once the solve is slow (> 1 s).
+      double solving = 0.0;
+      ScopedIterationObserver progress([&solving](const QuasilinearizationIteration& it) {
+        solving += it.seconds;
+        if (solving > 1.0)
+          std::cerr << fmt::format(
+              "rotoraero: quasilinearization iteration {}: response change {:.3g}, exponent "
+              "change {:.3g} ({:.1f} s, {:.1f} s in all)\n",
+              it.iteration, it.response_change, it.exponent_change, it.seconds, solving);
+      });
       r = Analyze(c, *structure, m);
     }
     nlohmann::json j = AnalysisJson(c.name, r);

@@ -55,6 +55,19 @@ QuasilinearizationOptions QuasilinearizationOptionsFrom(const SolutionOptions& s
 
 namespace {
 
+thread_local IterationObserver t_observer;
+
+}  // namespace
+
+ScopedIterationObserver::ScopedIterationObserver(IterationObserver observer)
+    : previous_(std::move(t_observer)) {
+  t_observer = std::move(observer);
+}
+
+ScopedIterationObserver::~ScopedIterationObserver() { t_observer = std::move(previous_); }
+
+namespace {
+
 // Largest number of propagator intervals the step doubling tries.
 constexpr int kMaxPropagatorIntervals = 16384;
 
@@ -250,6 +263,7 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
       it.model_evaluations = linear.evaluations();
       it.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       report.history.push_back(it);
+      if (t_observer) t_observer(report.history.back());
       if (!failure.empty()) report.message = fmt::format("iteration {}: {}", k, failure);
     };
 

@@ -9,6 +9,7 @@
 // Derivation and stopping test: docs/solvers.md.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -98,6 +99,21 @@ class QuasilinearizationReport {
   long model_evaluations() const;
   // One line per iteration.
   std::string FullReport() const;
+};
+
+// Called after each iteration of every SolvePeriodicResponse on this thread while the
+// scope lives (e.g. a progress line of the CLI for slow analyses); scopes nest, the
+// innermost wins.
+using IterationObserver = std::function<void(const QuasilinearizationIteration&)>;
+class ScopedIterationObserver {
+ public:
+  explicit ScopedIterationObserver(IterationObserver observer);
+  ~ScopedIterationObserver();
+  ScopedIterationObserver(const ScopedIterationObserver&) = delete;
+  ScopedIterationObserver& operator=(const ScopedIterationObserver&) = delete;
+
+ private:
+  IterationObserver previous_;
 };
 
 // Never throws for non-convergence or integration failure (see converged, message);

@@ -63,6 +63,7 @@ std::string OnsetText(double onset) {
 // ("+c") take the converged default of the case files (blade/case.h).
 const char* const kPaperBasis = "solution.modes=6";
 const char* const kConverged = "+c";
+const char* const kPaperMethod = "solution.method=integrate";
 
 enum class BladeKind { kStiff, kSoft };
 
@@ -1283,6 +1284,10 @@ PaperSummary RunPaper(const PaperOptions& opt) {
     auto load = [&r](const std::vector<std::string>& overrides) {
       std::vector<std::string> sets = r.sets;
       if (!r.converged_basis) sets.insert(sets.begin(), kPaperBasis);
+      // The paper's way (Adams single pass, Figs. 2-3, the complete procedures) for the
+      // runs with its basis; the converged-basis twins use the default propagator method
+      // (docs/solvers.md).
+      if (!r.converged_basis || r.tolerance_study) sets.insert(sets.begin(), kPaperMethod);
       sets.insert(sets.end(), overrides.begin(), overrides.end());
       Case c = Baseline(r.blade, sets);
       if (r.tolerance_study) {

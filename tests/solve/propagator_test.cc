@@ -6,6 +6,7 @@
 #include "solve/propagator.h"
 
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -186,6 +187,21 @@ TEST(PropagatorMethodTest, SamplesZeroEvaluatesTheModelAtTheGaussPoints) {
   EXPECT_LT((r.q(1.0) - system.Exact(1.0)).lpNorm<Eigen::Infinity>(), 1e-7);
   o.intervals = 100;  // not a multiple of the stored samples
   EXPECT_THROW(SolvePeriodicResponse(system, o), InputError);
+}
+
+TEST(PropagatorMethodTest, TheIterationObserverSeesEveryIteration) {
+  const ManufacturedDuffing system;
+  std::vector<int> seen;
+  QuasilinearizationReport r;
+  {
+    ScopedIterationObserver observer(
+        [&seen](const QuasilinearizationIteration& it) { seen.push_back(it.iteration); });
+    r = SolvePeriodicResponse(system, PropagatorOptions());
+  }
+  ASSERT_EQ(seen.size(), r.history.size());
+  for (std::size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(seen[i], static_cast<int>(i));
+  SolvePeriodicResponse(system, PropagatorOptions());  // the scope has ended
+  EXPECT_EQ(seen.size(), r.history.size());
 }
 
 }  // namespace
