@@ -50,6 +50,7 @@ QuasilinearizationOptions QuasilinearizationOptionsFrom(const SolutionOptions& s
   options.max_iterations = solution.ql_max_iterations;
   options.samples = solution.samples;
   options.method = solution.method;
+  options.predictive_stop = solution.method == SolutionMethod::kPropagator;
   return options;
 }
 
@@ -377,8 +378,26 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
     }
     report.floquet = std::move(floquet);
     report.response = std::move(response);
-    const bool converged =
+    bool converged =
         it.response_change < options.tolerance && it.exponent_change < options.tolerance;
+    // Predictive stop (docs/solvers.md, "Stopping test"): skip the confirming iteration
+    // when the next changes predicted from the quadratic convergence are far below the
+    // tolerance.
+    std::string predicted;
+    if (!converged && options.predictive_stop && report.history.size() >= 2) {
+      const QuasilinearizationIteration& prev = report.history.back();
+      const double d = it.response_change, d_prev = prev.response_change;
+      // Newton: d_{k+1} ~ d_k^2 / d_{k-1}; the exponents of the next linearization move
+      // with the response: e_{k+1} ~ (e_k / d_{k-1}) d_k.
+      const double next_d = d * d / d_prev;
+      const double next_e = it.exponent_change / d_prev * d;
+      const double margin = 0.1 * options.tolerance;
+      if (d < options.tolerance && d < d_prev && std::isfinite(it.exponent_change) &&
+          next_d < margin && next_e < margin) {
+        converged = true;
+        predicted = fmt::format(", predicted next changes {:.2g} and {:.2g}", next_d, next_e);
+      }
+    }
     // The B the last Floquet analysis saw, about q^k (samples = 0: kLinearizationSamples
     // more model evaluations, counted in this iteration); `linear` refers to `current`, so
     // this comes before `current` moves on to q^{k+1}.
@@ -389,9 +408,9 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
     if (converged) {
       report.converged = true;
       report.message = fmt::format(
-          "converged in {} iterations: response change {:.3g}, exponent change {:.3g} "
+          "converged in {} iterations: response change {:.3g}, exponent change {:.3g}{} "
           "(tolerance {:.3g})",
-          k + 1, it.response_change, it.exponent_change, options.tolerance);
+          k + 1, it.response_change, it.exponent_change, predicted, options.tolerance);
       return report;
     }
   }

@@ -33,6 +33,11 @@ struct QuasilinearizationOptions {
   // tolerance >= ode.tolerance.
   double tolerance = 1e-6;
   int max_iterations = 20;  // >= 1
+  // Also converged, without the confirming iteration, when the response change is below
+  // `tolerance` and the changes predicted for the next iteration from the quadratic
+  // convergence (response d_k^2 / d_{k-1}, exponents e_k d_k / d_{k-1}) are below
+  // tolerance / 10 (docs/solvers.md, "Stopping test"). Set for the propagator method.
+  bool predictive_stop = false;
   // Linearization samples per period. 0: the model and its Jacobians are evaluated at
   // every azimuth the integrator asks for, as Celi & Friedmann do. N >= 8: B^k and f^k
   // are evaluated at N equally spaced azimuths and interpolated trigonometrically

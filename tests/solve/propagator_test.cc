@@ -189,6 +189,21 @@ TEST(PropagatorMethodTest, SamplesZeroEvaluatesTheModelAtTheGaussPoints) {
   EXPECT_THROW(SolvePeriodicResponse(system, o), InputError);
 }
 
+TEST(PropagatorMethodTest, PredictiveStopSavesTheConfirmingIteration) {
+  const ManufacturedDuffing system;
+  QuasilinearizationOptions o = PropagatorOptions();
+  o.tolerance = 1e-6;
+  const QuasilinearizationReport full = SolvePeriodicResponse(system, o);
+  o.predictive_stop = true;
+  const QuasilinearizationReport early = SolvePeriodicResponse(system, o);
+  ASSERT_TRUE(full.converged && early.converged) << full.FullReport() << early.FullReport();
+  EXPECT_EQ(early.iterations() + 1, full.iterations()) << early.FullReport();
+  EXPECT_NE(early.message.find("predicted"), std::string::npos) << early.message;
+  // What the confirming iteration would have changed is below the tolerance.
+  EXPECT_LT(ExponentChange(early.exponents(), full.exponents()), o.tolerance);
+  EXPECT_LT((early.q(1.0) - full.q(1.0)).lpNorm<Eigen::Infinity>(), o.tolerance);
+}
+
 TEST(PropagatorMethodTest, TheIterationObserverSeesEveryIteration) {
   const ManufacturedDuffing system;
   std::vector<int> seen;
