@@ -24,10 +24,26 @@ double Zeta(const AnalysisResult& r, const std::string& label) {
   return z;
 }
 
-AnalysisResult AnalyzeStiff(const std::vector<std::string>& sets) {
+AnalysisResult AnalyzeStiff(const std::vector<std::string>& sets, double mu = 0.5) {
   const Case c =
       LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml", sets);
-  return Analyze(c, BuildStructure(c), 0.5);
+  return Analyze(c, BuildStructure(c), mu);
+}
+
+// The nodal model (every degree of freedom, propagator method) against the 18-mode basis
+// in hover, where it finishes in seconds (at mu = 0.5 it does not yet: docs/solvers.md,
+// "Speed"). Measured: the labelled real parts agree to 2.7e-4, lag1-3 to 9e-5.
+TEST(NodalModelTest, MatchesALargeBasisInHover) {
+  const AnalysisResult nodal = AnalyzeStiff({"solution.coordinates=nodal"}, 0.0);
+  const AnalysisResult ref = AnalyzeStiff({"solution.modes=18"}, 0.0);
+  ASSERT_TRUE(nodal.ok()) << nodal.failure;
+  ASSERT_TRUE(ref.ok()) << ref.failure;
+  for (const char* label :
+       {"lag1", "lag2", "lag3", "flap1", "flap2", "flap3", "torsion1", "torsion2"}) {
+    const double a = Zeta(nodal, label), b = Zeta(ref, label);
+    ASSERT_TRUE(std::isfinite(a) && std::isfinite(b)) << label;
+    EXPECT_NEAR(a, b, 2e-3) << label << ": nodal " << a << ", 18 modes " << b;
+  }
 }
 
 TEST(DefaultBasisTest, MatchesALargeBasisAtMu05) {
