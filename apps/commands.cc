@@ -286,7 +286,8 @@ void RegisterAnalyze(CLI::App& app) {
       double solving = 0.0;
       ScopedIterationObserver progress([&solving](const QuasilinearizationIteration& it) {
         solving += it.seconds;
-        if (solving > 1.0)
+        // A failed iteration has no change (NaN); its failure is reported below.
+        if (solving > 1.0 && !std::isnan(it.response_change))
           std::cerr << fmt::format(
               "rotoraero: quasilinearization iteration {}: response change {:.3g}, exponent "
               "change {:.3g} ({:.1f} s, {:.1f} s in all)\n",
