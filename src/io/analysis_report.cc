@@ -72,13 +72,52 @@ nlohmann::json ExponentsJson(const std::vector<IdentifiedMode>& modes) {
   return a;
 }
 
+nlohmann::json CoefficientsJson(const HubLoadCoefficients& h) {
+  return {{"CT", h.CT}, {"CH", h.CH}, {"CY", h.CY}, {"CMx", h.CMx}, {"CMy", h.CMy}};
+}
+
 }  // namespace
+
+nlohmann::json HubLoadsJson(const RotorHubLoads& h) {
+  if (!h.available) return {{"available", false}, {"note", h.note}};
+  nlohmann::json j = CoefficientsJson(h.mean);
+  j["available"] = true;
+  j["blades"] = h.blades;
+  nlohmann::json v = CoefficientsJson(h.vibratory);
+  v["per_rev"] = h.blades;
+  j["vibratory"] = v;
+  return j;
+}
+
+std::string HubLoadsTable(const AnalysisResult& r) {
+  const RotorHubLoads& h = r.hub_loads;
+  if (!h.available) return fmt::format("\nHub loads: not available ({})\n", h.note);
+  std::string s = fmt::format(
+      "\nHub loads of the analysed blade, from its periodic response, {} blades\n"
+      "(C_T, C_H, C_Y by rho pi R^2 (Omega R)^2, moments by rho pi R^3 (Omega R)^2; C_H aft,\n"
+      "C_Y advancing side, C_My nose up, C_Mx advancing side down)\n",
+      h.blades);
+  s += fmt::format("  {:<6} {:>13} {:>13} {:>15}\n", "", "mean", "trim model",
+                   fmt::format("{}/rev ampl.", h.blades));
+  auto row = [&](const char* name, double mean, double trim, bool has_trim, double vib) {
+    s += fmt::format("  {:<6} {:>13.6e} {:>13} {:>15.6e}\n", name, mean,
+                     has_trim ? fmt::format("{:.6e}", trim) : std::string("-"), vib);
+  };
+  const bool t = r.trim.converged;
+  row("C_T", h.mean.CT, r.trim.hub.thrust, t, h.vibratory.CT);
+  row("C_H", h.mean.CH, r.trim.hub.h_force, t, h.vibratory.CH);
+  row("C_Y", h.mean.CY, 0.0, false, h.vibratory.CY);
+  row("C_Mx", h.mean.CMx, r.trim.hub.roll_moment, t, h.vibratory.CMx);
+  row("C_My", h.mean.CMy, r.trim.hub.pitch_moment, t, h.vibratory.CMy);
+  return s;
+}
 
 nlohmann::json AnalysisJson(const std::string& case_name, const AnalysisResult& r) {
   nlohmann::json j;
   j["case"] = case_name;
   j["mu"] = r.mu;
   j["trim"] = TrimJson(r.mu, r.trim);
+  j["trim"]["hub_loads"] = HubLoadsJson(r.hub_loads);
   j["response"] = {{"converged", r.response.converged},
                    {"iterations", r.response.iterations()},
                    {"message", r.response.message},
@@ -157,6 +196,7 @@ std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r)
   if (std::isfinite(r.trace.sum_exponents))
     s += fmt::format("  trace check: sum of the exponents {:.6f}, mean of tr B {:.6f}\n",
                      r.trace.sum_exponents, r.trace.mean_trace);
+  s += HubLoadsTable(r);
   return s;
 }
 

@@ -15,6 +15,13 @@ namespace rotoraero {
 nlohmann::json TrimJson(double mu, const TrimResult& t);
 std::string TrimTable(const std::string& case_name, double mu, const TrimResult& t);
 
+// trim.hub_loads of the analyze document: {"available", "blades", "CT", "CH", "CY", "CMx",
+// "CMy", "vibratory": {"per_rev", "CT", ...}} or {"available": false, "note"}.
+nlohmann::json HubLoadsJson(const RotorHubLoads& h);
+// The hub-load lines of the analyze table: the blade's mean loads beside the trim
+// model's, and the N_b/rev amplitudes.
+std::string HubLoadsTable(const AnalysisResult& r);
+
 // The analyze command's document (see docs/user-guide.md).
 nlohmann::json AnalysisJson(const std::string& case_name, const AnalysisResult& r);
 std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r);

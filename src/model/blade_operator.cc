@@ -87,6 +87,36 @@ Jet<T> Pitch(double psi, const OperatingPoint& op, double twist, const Jet<T>& p
   return th;
 }
 
+// Foreshortening u = -int_0^x [(v'^2 + w'^2)/2 + kA^2 (theta_tw' phi' + phi'^2/2)] at
+// every station, as jets: the inextensibility of the mean axial fibre, which the twist
+// of the off-axis fibres shortens (docs/theory.md Eq. (S4), Hodges & Dowell 1974).
+template <class T>
+std::vector<Jet<T>> Foreshortening(const Mesh& mesh,
+                                   const std::vector<std::array<Jet<T>, kNumFields>>& fields) {
+  const int ns = mesh.num_stations();
+  std::vector<Jet<T>> u(ns);
+  std::vector<Jet<T>> integrand(ns);
+  for (int g = 0; g < ns; ++g) {
+    const auto& f = fields[g];
+    const auto& st = mesh.stations()[g];
+    integrand[g] = -0.5 * (f[kV1] * f[kV1] + f[kW1] * f[kW1]);
+    if (st.kA_sq != 0.0) {
+      Jet<T> trapeze = st.twist_rate * f[kPhi1] + 0.5 * (f[kPhi1] * f[kPhi1]);
+      integrand[g] = integrand[g] - st.kA_sq * trapeze;
+    }
+  }
+  const Eigen::MatrixXd& in = mesh.inboard_integral();
+  for (int g = 0; g < ns; ++g)
+    for (int h = 0; h < ns; ++h) {
+      double wgh = in(g, h);
+      if (wgh == 0.0) continue;
+      u[g].v = u[g].v + wgh * integrand[h].v;
+      u[g].d = u[g].d + wgh * integrand[h].d;
+      u[g].dd = u[g].dd + wgh * integrand[h].dd;
+    }
+  return u;
+}
+
 }  // namespace
 
 BladeOperator::BladeOperator(const Mesh& mesh, std::shared_ptr<const SectionModel> aero,
@@ -148,31 +178,9 @@ void BladeOperator::Coefficients(double psi, const OperatingPoint& op,
   coeffs->assign(ns, {});
   for (auto& c : *coeffs) c.fill(T(0.0));
 
-  // Foreshortening u = -int_0^x [(v'^2 + w'^2)/2 + kA^2 (theta_tw' phi' + phi'^2/2)] at
-  // every station, as jets: the inextensibility of the mean axial fibre, which the twist
-  // of the off-axis fibres shortens (docs/theory.md Eq. (S4), Hodges & Dowell 1974).
+  // Foreshortening (docs/theory.md Eq. (S4)).
   std::vector<Jet<T>> u(ns);
-  if (terms.inertia || terms.aerodynamic) {
-    std::vector<Jet<T>> integrand(ns);
-    for (int g = 0; g < ns; ++g) {
-      const auto& f = fields[g];
-      const auto& st = mesh_.stations()[g];
-      integrand[g] = -0.5 * (f[kV1] * f[kV1] + f[kW1] * f[kW1]);
-      if (st.kA_sq != 0.0) {
-        Jet<T> trapeze = st.twist_rate * f[kPhi1] + 0.5 * (f[kPhi1] * f[kPhi1]);
-        integrand[g] = integrand[g] - st.kA_sq * trapeze;
-      }
-    }
-    const Eigen::MatrixXd& in = mesh_.inboard_integral();
-    for (int g = 0; g < ns; ++g)
-      for (int h = 0; h < ns; ++h) {
-        double wgh = in(g, h);
-        if (wgh == 0.0) continue;
-        u[g].v = u[g].v + wgh * integrand[h].v;
-        u[g].d = u[g].d + wgh * integrand[h].d;
-        u[g].dd = u[g].dd + wgh * integrand[h].dd;
-      }
-  }
+  if (terms.inertia || terms.aerodynamic) u = Foreshortening(mesh_, fields);
 
   std::vector<T> p0x(ns, T(0.0));  // axial line load P0_x (inertial minus applied)
   for (int g = 0; g < ns; ++g) {
@@ -248,6 +256,39 @@ void BladeOperator::Coefficients(double psi, const OperatingPoint& op,
     const auto& st = mesh_.stations()[g];
     if (st.kA_sq != 0.0) c[kPhi1] = c[kPhi1] - (n * st.kA_sq) * (st.twist_rate + f[kPhi1].v);
   }
+}
+
+std::vector<SectionState> BladeOperator::SectionStates(
+    double psi, const OperatingPoint& op,
+    const std::vector<std::array<Jet<double>, kNumFields>>& fields) const {
+  const int ns = mesh_.num_stations();
+  const double cbt = std::cos(mesh_.precone()), sbt = std::sin(mesh_.precone());
+  const std::vector<Jet<double>> u = Foreshortening(mesh_, fields);
+  // Blade axes (preconed by beta_p about -Y) to hub axes, as in AeroKinematics.
+  auto to_hub = [&](const Vec3<double>& b) -> Vec3<double> {
+    return {cbt * b[0] - sbt * b[2], b[1], sbt * b[0] + cbt * b[2]};
+  };
+  std::vector<SectionState> out(ns);
+  for (int g = 0; g < ns; ++g) {
+    const auto& st = mesh_.stations()[g];
+    const auto& f = fields[g];
+    Jet<double> theta = Pitch(psi, op, st.twist, f[kPhi]);
+    Frame<double> fr = SectionFrame(f[kV1], f[kW1], theta);
+    SectionState& s = out[g];
+    Vec3<double> p = {u[g], f[kV], f[kW]};
+    p[0].v = p[0].v + st.x;
+    s.position = to_hub(p);
+    s.position[0].v = s.position[0].v + mesh_.root_offset();
+    s.e_xi = to_hub(fr.e_xi);
+    s.e_eta = to_hub(fr.e_eta);
+    s.e_zeta = to_hub(fr.e_zeta);
+    s.aero = {0.0, 0.0, 0.0, 0.0};
+    if (aero_ && air_density_ > 0.0) {
+      SectionKinematics<double> k = AeroKinematics(psi, op, g, f, u[g]);
+      s.aero = aero_->Loads(k, {mesh_.chord(), st.x_A}, air_density_);
+    }
+  }
+  return out;
 }
 
 template void BladeOperator::Coefficients<double>(

@@ -46,6 +46,14 @@ struct OperatorTerms {
   bool aerodynamic = true;
 };
 
+// A section's state for output (hub loads, model/hub_loads.h): in hub (rotating) axes,
+// the elastic-axis position (root offset included) and the deformed section frame as
+// jets in psi, and the aerodynamic loads on the section (section frame, SectionLoads).
+struct SectionState {
+  std::array<Jet<double>, 3> position, e_xi, e_eta, e_zeta;
+  SectionLoads<double> aero;  // zero without air
+};
+
 class BladeOperator {
  public:
   // `aero` may be null (no air). air_density = rho R^2 / m0.
@@ -68,6 +76,11 @@ class BladeOperator {
   SectionKinematics<T> AeroKinematics(double psi, const OperatingPoint& op, int g,
                                       const std::array<Jet<T>, kNumFields>& f,
                                       const Jet<T>& u) const;
+
+  // The state of every station for the fields `fields` (BladeSystem::FieldJets).
+  std::vector<SectionState> SectionStates(
+      double psi, const OperatingPoint& op,
+      const std::vector<std::array<Jet<double>, kNumFields>>& fields) const;
 
   double air_density() const { return air_density_; }
   const SectionModel* aero() const { return aero_.get(); }

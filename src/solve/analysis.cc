@@ -90,6 +90,11 @@ void AnalyzeElastic(const Case& c, const Structure& s, double mu,
     r.modes = InPhase(Phase::kSolver, [&] { return LabelModes(r.response, r.reference); });
     r.trace = CheckTrace(r.response);
   }
+  if (r.response.converged) {
+    r.hub_loads = ElasticBladeHubLoads(*system, r.response, c.rotor.blades);
+  } else {
+    r.hub_loads.note = "the periodic response did not converge";
+  }
 
   // Tip response.
   const Mesh& mesh = s.mesh;
@@ -130,6 +135,11 @@ void AnalyzeRigid(const Case& c, double mu, AnalysisResult* out) {
   if (!r.response.exponents().empty()) {
     r.modes = LabelModes(r.response, r.reference);
     r.trace = CheckTrace(r.response);
+  }
+  if (r.response.converged) {
+    r.hub_loads = RigidFlapHubLoads(system, c.rotor, r.response);
+  } else {
+    r.hub_loads.note = "the periodic response did not converge";
   }
   if (!r.response.response.empty()) {
     for (int i = 0; i < 73; ++i) {

@@ -12,6 +12,7 @@
 #include "core/phase_timer.h"
 #include "fem/structure.h"
 #include "model/blade_system.h"
+#include "solve/hub_loads.h"
 #include "solve/mode_identification.h"
 #include "solve/quasilinearization.h"
 #include "solve/trim.h"
@@ -41,6 +42,9 @@ struct AnalysisResult {
   std::vector<IdentifiedMode> modes;  // labelled exponents of the converged linearization
   TraceCheck trace;
   TipResponse tip;
+  // The analysed blade's own hub loads from its converged periodic response
+  // (solve/hub_loads.h); not available without air or without a converged response.
+  RotorHubLoads hub_loads;
   PhaseTimes times;  // exclusive CPU time by phase of this analysis (Celi & Friedmann Fig. 2)
   bool ok() const { return trim.converged && response.converged; }
   std::string failure;  // why not ok
