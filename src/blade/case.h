@@ -87,8 +87,15 @@ struct SolutionOptions {
   int samples = 64;
 };
 
+// Which blade the propulsive trim balances (docs/theory.md, "Trim types").
+enum class TrimType {
+  kPropulsive,  // the rigid, spring-restrained blade of solve/trim.h (the paper's trim)
+  kCoupled,     // the analysed blade itself: its own mean hub loads (Eqs. (A18), (H1))
+};
+
 // [trim]
 struct TrimOptions {
+  TrimType type = TrimType::kPropulsive;
   double tolerance = 1e-10;  // on the residual of the trim equations
   int max_iterations = 50;
 };

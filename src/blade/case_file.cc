@@ -563,6 +563,8 @@ const std::vector<Field>& Schema() {
       IntegerField("solution.ql_max_iterations",
                    [](Case& c) { return &c.solution.ql_max_iterations; }),
       IntegerField("solution.samples", [](Case& c) { return &c.solution.samples; }),
+      EnumField<TrimType>("trim.type", [](Case& c) { return &c.trim.type; },
+                          {{"propulsive", TrimType::kPropulsive}, {"coupled", TrimType::kCoupled}}),
       NumberField("trim.tolerance", [](Case& c) { return &c.trim.tolerance; }),
       IntegerField("trim.max_iterations", [](Case& c) { return &c.trim.max_iterations; }),
   };

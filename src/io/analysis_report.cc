@@ -34,6 +34,7 @@ nlohmann::json TrimJson(double mu, const TrimResult& t) {
           {"iterations", t.iterations},
           {"converged", t.converged},
           {"residual", t.residuals.cwiseAbs().maxCoeff()},
+          {"residual_history", t.residual_history},
           {"message", t.message}};
 }
 
@@ -117,7 +118,10 @@ nlohmann::json AnalysisJson(const std::string& case_name, const AnalysisResult& 
   j["case"] = case_name;
   j["mu"] = r.mu;
   j["trim"] = TrimJson(r.mu, r.trim);
+  j["trim"]["type"] = r.rigid_trim.residual_history.empty() ? "propulsive" : "coupled";
   j["trim"]["hub_loads"] = HubLoadsJson(r.hub_loads);
+  if (!r.rigid_trim.residual_history.empty())
+    j["trim"]["rigid_trim"] = TrimJson(r.mu, r.rigid_trim);
   j["response"] = {{"converged", r.response.converged},
                    {"iterations", r.response.iterations()},
                    {"message", r.response.message},
@@ -152,7 +156,20 @@ nlohmann::json AnalysisJson(const std::string& case_name, const AnalysisResult& 
 }
 
 std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r) {
-  std::string s = TrimTable(case_name, r.mu, r.trim);
+  std::string s;
+  if (!r.rigid_trim.residual_history.empty()) {
+    s += "Coupled trim: the propulsive trim with the analysed blade's own mean hub loads,\n";
+    s += fmt::format("from the rigid-blade trim (theta0 {:.4f}, theta1c {:.4f}, theta1s {:.4f}, "
+                     "alpha_R {:.4f} deg, lambda {:.6f})\n",
+                     r.rigid_trim.theta0 * kRadToDeg, r.rigid_trim.theta1c * kRadToDeg,
+                     r.rigid_trim.theta1s * kRadToDeg, r.rigid_trim.alpha_R * kRadToDeg,
+                     r.rigid_trim.lambda);
+    s += "  Newton iterate  max |residual|\n";
+    for (size_t i = 0; i < r.trim.residual_history.size(); ++i)
+      s += fmt::format("  {:>14} {:>15.3e}\n", i, r.trim.residual_history[i]);
+    s += "\n";
+  }
+  s += TrimTable(case_name, r.mu, r.trim);
   if (!r.trim.converged) return s;
   s += fmt::format("\nPeriodic response: {} in {} quasilinearization iterations\n",
                    r.response.converged ? "converged" : "NOT CONVERGED",

@@ -2,6 +2,11 @@
 
 #include "core/constants.h"
 #include "core/error.h"
+#include "core/format.h"
+
+#include <algorithm>
+#include <functional>
+#include <limits>
 #include "fem/modes.h"
 #include "model/rigid_flap.h"
 #include "solve/mode_continuation.h"
@@ -71,6 +76,55 @@ TrimResult TrimCase(const Case& c, const Structure& s, double mu) {
 
 namespace {
 
+// The periodic response of the analysed blade at trim unknowns x and its hub loads.
+struct CoupledEvaluation {
+  QuasilinearizationReport response;
+  RotorHubLoads loads;
+};
+using CoupledSolve =
+    std::function<CoupledEvaluation(const TrimVector& x, const PeriodicInterpolant* warm)>;
+
+// Central-difference step of the coupled trim's Jacobian (rad, inflow ratio): its
+// truncation error (h^2 ~ 1e-8, relative) and the response's convergence error over h
+// (~1e-12 / 1e-4 in C_T) both far below the 1e-6 the loads are trimmed to.
+constexpr double kCoupledStep = 1e-4;
+// The response tolerance of the coupled trim's evaluations, at most (the hub loads must
+// be repeatable well below the trim tolerance for the difference Jacobian).
+constexpr double kCoupledResponseTolerance = 1e-8;
+
+QuasilinearizationOptions CoupledResponseOptions(const SolutionOptions& s) {
+  QuasilinearizationOptions o = QuasilinearizationOptionsFrom(s);
+  o.tolerance = std::min(o.tolerance, kCoupledResponseTolerance);
+  return o;
+}
+
+// The coupled trim (docs/theory.md, "Trim types", Eq. (A25)): the propulsive trim
+// equations R1-R5 with the analysed blade's own mean hub loads (H1) in place of the
+// rigid blade's, Newton with a central-difference Jacobian, from the rigid trim; every
+// evaluation is a converged periodic response started from the previous one. An
+// evaluation that does not converge gives a non-finite residual (the step is refused,
+// or the trim fails with its history).
+TrimResult CoupledTrim(const Case& c, double mu, const TrimResult& rigid,
+                       const CoupledSolve& solve) {
+  const PropulsiveTrimTarget target{mu, c.rotor.thrust_coefficient, c.rotor.flat_plate_area};
+  PeriodicInterpolant warm;
+  bool have_warm = false;
+  HubLoadsFunction loads = [&](const TrimVector& x) {
+    CoupledEvaluation e = solve(x, have_warm ? &warm : nullptr);
+    if (!e.response.converged || !e.loads.available) {
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      return HubLoads{nan, nan, nan, nan};
+    }
+    warm = e.response.response;
+    have_warm = true;
+    return HubLoads{.thrust = e.loads.mean.CT, .h_force = e.loads.mean.CH,
+                    .pitch_moment = e.loads.mean.CMy, .roll_moment = e.loads.mean.CMx};
+  };
+  TrimResult t = TrimPropulsive(target, loads, rigid.x(), c.trim, kCoupledStep);
+  t.message = "coupled " + t.message;
+  return t;
+}
+
 void AnalyzeElastic(const Case& c, const Structure& s, double mu,
                     const AnalysisOptions& options, AnalysisResult* out) {
   AnalysisResult& r = *out;
@@ -80,9 +134,30 @@ void AnalyzeElastic(const Case& c, const Structure& s, double mu,
   auto system = InPhase(Phase::kModes, [&] {
     return MakeBladeSystem(c, s, r.point, SystemOptionsFrom(c.solution), &r.basis_modes);
   });
-  r.response = InPhase(Phase::kSolver, [&] {
-    return SolvePeriodicResponse(*system, QuasilinearizationOptionsFrom(c.solution));
-  });
+  if (c.trim.type == TrimType::kCoupled) {
+    // The basis stays that of the rigid trim's collective: the trimmed loads are those
+    // of the response reported.
+    const QuasilinearizationOptions qo = CoupledResponseOptions(c.solution);
+    const CoupledSolve solve = [&](const TrimVector& x, const PeriodicInterpolant* warm) {
+      system->set_operating_point({.theta0 = x(kTrimTheta0), .theta1c = x(kTrimTheta1c),
+                                   .theta1s = x(kTrimTheta1s), .mu = mu,
+                                   .lambda = x(kTrimLambda)});
+      CoupledEvaluation e;
+      e.response = SolvePeriodicResponse(*system, qo, warm);
+      if (e.response.converged)
+        e.loads = ElasticBladeHubLoads(*system, e.response, c.rotor.blades);
+      return e;
+    };
+    TrimResult coupled = InPhase(Phase::kTrim, [&] { return CoupledTrim(c, mu, r.trim, solve); });
+    r.rigid_trim = r.trim;
+    if (!TakeTrim(std::move(coupled), mu, &r)) return;
+    system->set_operating_point(r.point);
+    r.response = InPhase(Phase::kSolver, [&] { return solve(r.trim.x(), nullptr).response; });
+  } else {
+    r.response = InPhase(Phase::kSolver, [&] {
+      return SolvePeriodicResponse(*system, QuasilinearizationOptionsFrom(c.solution));
+    });
+  }
   if (!r.response.converged) r.failure = "quasilinearization: " + r.response.message;
 
   r.reference = system->Modes();
@@ -125,11 +200,26 @@ void AnalyzeRigid(const Case& c, double mu, AnalysisResult* out) {
   if (!TakeTrim(std::move(trim), mu, &r)) return;
   Case at = c;
   at.flight.mu = mu;
+  if (c.trim.type == TrimType::kCoupled) {
+    const QuasilinearizationOptions qo = CoupledResponseOptions(c.solution);
+    const CoupledSolve solve = [&](const TrimVector& x, const PeriodicInterpolant* warm) {
+      RigidFlap sys(at, {.theta0 = x(kTrimTheta0), .theta1c = x(kTrimTheta1c),
+                         .theta1s = x(kTrimTheta1s), .twist = 0.0, .inflow = x(kTrimLambda)});
+      CoupledEvaluation e;
+      e.response = SolvePeriodicResponse(sys, qo, warm);
+      if (e.response.converged) e.loads = RigidFlapHubLoads(sys, c.rotor, e.response);
+      return e;
+    };
+    TrimResult coupled = InPhase(Phase::kTrim, [&] { return CoupledTrim(c, mu, r.trim, solve); });
+    r.rigid_trim = r.trim;
+    if (!TakeTrim(std::move(coupled), mu, &r)) return;
+  }
   RigidFlap system(at, {.theta0 = r.trim.theta0, .theta1c = r.trim.theta1c,
                         .theta1s = r.trim.theta1s, .twist = 0.0, .inflow = r.trim.lambda});
-  r.response = InPhase(Phase::kSolver, [&] {
-    return SolvePeriodicResponse(system, QuasilinearizationOptionsFrom(c.solution));
-  });
+  const QuasilinearizationOptions qo = c.trim.type == TrimType::kCoupled
+                                           ? CoupledResponseOptions(c.solution)
+                                           : QuasilinearizationOptionsFrom(c.solution);
+  r.response = InPhase(Phase::kSolver, [&] { return SolvePeriodicResponse(system, qo); });
   if (!r.response.converged) r.failure = "quasilinearization: " + r.response.message;
   r.reference = system.Modes();
   if (!r.response.exponents().empty()) {
@@ -167,6 +257,10 @@ AnalysisResult AnalyzeRigidFlap(const Case& c, double mu) {
   if (c.model.lock_number <= 0.0)
     throw InputError(c.source, "model.lock_number",
                      "trim needs air: the Lock number must be > 0, got 0");
+  if (c.trim.type == TrimType::kCoupled && !(c.model.flap_frequency > 1.0))
+    throw InputError(c.source, "model.flap_frequency",
+                     "trim.type = \"coupled\" trims hub moments and needs a flap spring: must be "
+                     "> 1 per rev, got " + Num(c.model.flap_frequency));
   AnalysisResult r;
   PhaseProfiler profiler;
   AnalyzeRigid(c, mu, &r);

@@ -34,7 +34,9 @@ struct TraceCheck {
 
 struct AnalysisResult {
   double mu = 0.0;
-  TrimResult trim;
+  TrimResult trim;  // the trim the blade is analysed at (trim.type)
+  // trim.type = "coupled": the rigid-blade trim it started from (else not converged, empty).
+  TrimResult rigid_trim;
   OperatingPoint point;
   std::vector<Mode> basis_modes;  // the modes of the basis (coupled or uncoupled)
   ModeReference reference;        // what the exponents are labelled against

@@ -210,8 +210,9 @@ TrimVector PropulsiveTrimEquations::Residual(const TrimVector& x) const {
 }
 
 TrimResult TrimPropulsive(const PropulsiveTrimTarget& target, const HubLoadsFunction& hub_loads,
-                          const TrimVector& initial, const TrimOptions& options) {
-  const PropulsiveTrimEquations equations(target, hub_loads);
+                          const TrimVector& initial, const TrimOptions& options,
+                          double fd_step) {
+  const PropulsiveTrimEquations equations(target, hub_loads, fd_step);
   TrimResult result = SolveTrim(equations, initial, options);
   FillLoads(hub_loads(result.x()), &result);
   return result;

@@ -141,8 +141,11 @@ class PropulsiveTrimEquations : public TrimEquations {
 
 // Trims with the hub loads of `hub_loads` (Jacobian by central differences), starting
 // from `initial` (e.g. the rigid-blade trim). Throws InputError for an invalid target.
+// fd_step: the central-difference step of the Jacobian (larger than the default for hub
+// loads that carry the error of an iterative solution).
 TrimResult TrimPropulsive(const PropulsiveTrimTarget& target, const HubLoadsFunction& hub_loads,
-                          const TrimVector& initial, const TrimOptions& options);
+                          const TrimVector& initial, const TrimOptions& options,
+                          double fd_step = 1e-6);
 
 // --- Rigid blade ----------------------------------------------------------------------
 

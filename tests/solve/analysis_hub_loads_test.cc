@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "blade/case_file.h"
+#include "core/error.h"
 #include "core/constants.h"
 #include "solve/analysis.h"
 #include "solve/hub_loads.h"
@@ -134,6 +135,59 @@ TEST(HubLoadsTest, RigidFlapLoadsAreTheRigidTrimClosedForms) {
                    (2.0 * c.model.lock_number);
   EXPECT_NEAR(r.hub_loads.mean.CMy, k * b1c, 1e-10);
   EXPECT_NEAR(r.hub_loads.mean.CMx, k * b1s, 1e-10);
+}
+
+}  // namespace
+}  // namespace rotoraero
+
+namespace rotoraero {
+namespace {
+
+// R1-R5 of the propulsive trim (A18) with the analysed blade's own mean hub loads.
+double CoupledResidual(const Case& c, const AnalysisResult& r) {
+  const PropulsiveTrimTarget target{r.mu, c.rotor.thrust_coefficient, c.rotor.flat_plate_area};
+  const HubLoads h{.thrust = r.hub_loads.mean.CT, .h_force = r.hub_loads.mean.CH,
+                   .pitch_moment = r.hub_loads.mean.CMy, .roll_moment = r.hub_loads.mean.CMx};
+  return PropulsiveTrimResidual(target, r.trim.x(), h).cwiseAbs().maxCoeff();
+}
+
+// The rigid flapping blade trimmed with its own hub loads (trim.type = "coupled"): the
+// reported response meets the targets, and the controls are those of the rigid-blade
+// trim with the full blade-element H-force (A23), the same loads to first harmonics.
+TEST(CoupledTrimTest, RigidFlapMeetsTheTargetsWithItsOwnLoads) {
+  const Case c = LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/rigid-flap.toml",
+                          {"trim.type=coupled"});
+  const double mu = 0.3;
+  const AnalysisResult r = AnalyzeRigidFlap(c, mu);
+  ASSERT_TRUE(r.ok()) << r.failure;
+  ASSERT_TRUE(r.hub_loads.available);
+  EXPECT_LT(CoupledResidual(c, r), 1e-9);
+  EXPECT_FALSE(r.rigid_trim.residual_history.empty());
+  EXPECT_GE(r.trim.iterations, 1);
+  RotorProperties rotor = c.rotor;
+  rotor.lock_number = c.model.lock_number;
+  RigidBladeRotor rb = RigidBladeRotorFromCase(rotor, c.model.flap_frequency);
+  rb.h_force = HForceModel::kBladeElement;
+  const TrimResult full = TrimRigidBlade(rb, mu);
+  ASSERT_TRUE(full.converged);
+  EXPECT_NEAR(r.trim.theta0 * kRadToDeg, full.theta0 * kRadToDeg, 0.02);
+  EXPECT_NEAR(r.trim.theta1s * kRadToDeg, full.theta1s * kRadToDeg, 0.05);
+  EXPECT_NEAR(r.trim.alpha_R * kRadToDeg, full.alpha_R * kRadToDeg, 0.05);
+}
+
+TEST(CoupledTrimTest, TrimTypeIsACaseKey) {
+  const std::string path = std::string(ROTORAERO_SOURCE_DIR) + "/cases/rigid-flap.toml";
+  EXPECT_EQ(LoadCase(path).trim.type, TrimType::kPropulsive);
+  EXPECT_EQ(LoadCase(path, {"trim.type=coupled"}).trim.type, TrimType::kCoupled);
+  try {
+    LoadCase(path, {"trim.type=sideways"});
+    FAIL() << "accepted trim.type = sideways";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("trim.type"), std::string::npos) << e.what();
+  }
+  // A coupled trim of hub moments needs a flap spring.
+  const Case hinged = LoadCase(path, {"trim.type=coupled", "model.flap_frequency=1"});
+  EXPECT_THROW(AnalyzeRigidFlap(hinged, 0.3), InputError);
 }
 
 }  // namespace
