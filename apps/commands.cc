@@ -109,13 +109,15 @@ CaseCheck ModelCheck(Use use, std::optional<Structure>* structure = nullptr,
                      std::string* warning = nullptr) {
   return [use, structure, warning](const Case& c) {
     const bool rigid = c.model.type == ModelType::kRigidFlap;
-    if (use != Use::kModes) {
+    // Fixed controls need neither air nor a trimmable flap spring (docs/theory.md (A26)).
+    const bool fixed = use == Use::kAnalysis && c.trim.type == TrimType::kFixed;
+    if (use != Use::kModes && !fixed) {
       const char* key = rigid ? "model.lock_number" : "rotor.lock_number";
       const double gamma = rigid ? c.model.lock_number : c.rotor.lock_number;
       if (!(gamma > 0))
         throw InputError("", key,
-                         "0 means no air: the modes command works without air, but trim and "
-                         "analyze need a Lock number > 0 (fixed-control analyses are not available yet)");
+                         "0 means no air: the modes command works without air, trim and "
+                         "analyze need a Lock number > 0 except analyze with trim.type = \"fixed\"");
       if (rigid && c.model.flap_frequency < 1.0)
         throw InputError("", "model.flap_frequency",
                          fmt::format("the rigid-flap trim needs a flap frequency >= 1 per rev "
@@ -240,7 +242,8 @@ void RegisterAnalyze(CLI::App& app) {
   auto mu = std::make_shared<std::optional<double>>();
   auto out = std::make_shared<std::string>();
   AddCommon(cmd, args.get());
-  AddNumber(cmd, "--mu", mu.get(), 0.0, 1.0, "Advance ratio (default: the case's flight.mu)");
+  AddNumber(cmd, "--mu", mu.get(), 0.0, 3.0,
+            "Advance ratio (default: the case's flight.mu); above 1 only with trim.type = fixed");
   cmd->add_option("--output", *out,
                   "Also write DIR/tip_response.csv, DIR/exponents.csv and DIR/analysis.json");
   auto convergence = std::make_shared<bool>(false);
@@ -257,6 +260,9 @@ void RegisterAnalyze(CLI::App& app) {
         LoadCase(args->case_file, args->sets, ModelCheck(Use::kAnalysis, &structure, &warning));
     if (!warning.empty()) std::cerr << "rotoraero: warning: " << warning << "\n";
     double m = mu->value_or(c.flight.mu);
+    if (m > 1.0 && c.trim.type != TrimType::kFixed)
+      throw InputError(fmt::format("--mu {}: must be in [0, 1] (up to 3 with trim.type = "
+                                   "\"fixed\": no trim exists beyond)", m));
     if (*convergence) {
       if (c.model.type != ModelType::kElasticBlade)
         throw InputError(args->case_file, "model.type",

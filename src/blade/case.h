@@ -91,6 +91,8 @@ struct SolutionOptions {
 enum class TrimType {
   kPropulsive,  // the rigid, spring-restrained blade of solve/trim.h (the paper's trim)
   kCoupled,     // the analysed blade itself: its own mean hub loads (Eqs. (A18), (H1))
+  kFixed,       // no trim: the controls are given (Eq. (A26))
+  kWindTunnel,  // given shaft angle: thrust and zero first-harmonic flapping (Eq. (A27))
 };
 
 // [trim]
@@ -110,6 +112,16 @@ struct ModelOptions {
   double flap_frequency = 1.0;  // p, per rev
 };
 
+// [controls]: the given controls of trim.type = "fixed", the shaft angle of "wind-tunnel",
+// the initial guesses of the trims. Unset keys are not given.
+struct ControlInputs {
+  std::optional<double> theta0_deg;   // collective, degrees
+  std::optional<double> theta1c_deg;  // lateral cyclic (cos psi), degrees
+  std::optional<double> theta1s_deg;  // longitudinal cyclic (sin psi), degrees
+  std::optional<double> shaft_deg;    // alpha_R, hub-plane angle of attack, nose up, degrees
+  std::optional<double> lambda;       // inflow ratio, positive down
+};
+
 struct Case {
   std::string source;  // the file it was read from ("" if built in code)
   std::string name;    // [case] name, or the file's stem
@@ -120,6 +132,7 @@ struct Case {
   FlightCondition flight;
   SolutionOptions solution;
   TrimOptions trim;
+  ControlInputs controls;
 };
 
 }  // namespace rotoraero

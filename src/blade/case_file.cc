@@ -187,6 +187,40 @@ constexpr TargetLink kTargetLinks[] = {
 constexpr int kDofsPerElement = 6;
 constexpr int kDofsPerElementAndDof = 2;
 
+// [controls] against trim.type (docs/case-file.md): what a type needs, and nothing it
+// would silently ignore.
+void CheckControls(const Case& c, const Checker& k) {
+  const ControlInputs& u = c.controls;
+  const TrimType t = c.trim.type;
+  auto range = [&](const char* key, const std::optional<double>& v, const Range& r) {
+    if (v) k.Check(key, *v, r);
+  };
+  range("controls.theta0_deg", u.theta0_deg, Closed(-45, 45, "deg"));
+  range("controls.theta1c_deg", u.theta1c_deg, Closed(-45, 45, "deg"));
+  range("controls.theta1s_deg", u.theta1s_deg, Closed(-45, 45, "deg"));
+  range("controls.shaft_deg", u.shaft_deg, Closed(-60, 60, "deg"));
+  range("controls.lambda", u.lambda, Closed(-1, 1));
+  if (t == TrimType::kFixed) {
+    const std::pair<const char*, const std::optional<double>*> needed[] = {
+        {"controls.theta0_deg", &u.theta0_deg},
+        {"controls.theta1c_deg", &u.theta1c_deg},
+        {"controls.theta1s_deg", &u.theta1s_deg}};
+    for (const auto& [key, v] : needed)
+      if (!*v) k.Fail(key, "required by trim.type = \"fixed\" (the controls are given)");
+    if (!u.lambda && !u.shaft_deg)
+      k.Fail("controls.lambda",
+             "trim.type = \"fixed\" needs the inflow: give controls.lambda, or "
+             "controls.shaft_deg for the momentum-theory inflow");
+  } else if (t == TrimType::kWindTunnel) {
+    if (!u.shaft_deg)
+      k.Fail("controls.shaft_deg", "required by trim.type = \"wind-tunnel\" (the given shaft angle)");
+  } else if (u.shaft_deg) {
+    k.Fail("controls.shaft_deg",
+           "the propulsive trim solves the shaft angle; give it only with trim.type = "
+           "\"fixed\" or \"wind-tunnel\"");
+  }
+}
+
 void CheckFields(const Case& c, const Checker& k) {
   k.Check("model.lock_number", c.model.lock_number, AtLeast(0));
   k.Check("model.flap_frequency", c.model.flap_frequency, Above(0, "per rev"));
@@ -235,7 +269,8 @@ void CheckFields(const Case& c, const Checker& k) {
   k.Check("rotor.flat_plate_area", r.flat_plate_area, AtLeast(0));
   k.Check("rotor.moment_coefficient", r.moment_coefficient, Closed(-1, 1));
 
-  k.Check("flight.mu", c.flight.mu, Closed(0, 1));
+  // Beyond mu = 1 only at fixed controls: no trim exists there (docs/theory.md, Eq. (A26)).
+  k.Check("flight.mu", c.flight.mu, Closed(0, c.trim.type == TrimType::kFixed ? 3 : 1));
 
   const SolutionOptions& s = c.solution;
   k.Check("solution.modes", s.modes, AtLeast(1));
@@ -251,6 +286,7 @@ void CheckFields(const Case& c, const Checker& k) {
 
   k.Check("trim.tolerance", c.trim.tolerance, LeftOpen(0, 0.1));
   k.Check("trim.max_iterations", c.trim.max_iterations, Closed(1, kMaxIterations));
+  CheckControls(c, k);
 }
 
 double Max(const Distribution& d) { return *std::max_element(d.f().begin(), d.f().end()); }
@@ -500,7 +536,8 @@ Field ArrayField(std::string key, Get get) {
 
 const std::vector<std::string>& Sections() {
   static const auto* sections = new std::vector<std::string>{
-      "case", "model", "blade", "blade.targets", "rotor", "flight", "solution", "trim"};
+      "case", "model", "blade", "blade.targets", "rotor", "flight", "solution", "trim",
+      "controls"};
   return *sections;
 }
 
@@ -564,9 +601,17 @@ const std::vector<Field>& Schema() {
                    [](Case& c) { return &c.solution.ql_max_iterations; }),
       IntegerField("solution.samples", [](Case& c) { return &c.solution.samples; }),
       EnumField<TrimType>("trim.type", [](Case& c) { return &c.trim.type; },
-                          {{"propulsive", TrimType::kPropulsive}, {"coupled", TrimType::kCoupled}}),
+                          {{"propulsive", TrimType::kPropulsive},
+                           {"coupled", TrimType::kCoupled},
+                           {"fixed", TrimType::kFixed},
+                           {"wind-tunnel", TrimType::kWindTunnel}}),
       NumberField("trim.tolerance", [](Case& c) { return &c.trim.tolerance; }),
       IntegerField("trim.max_iterations", [](Case& c) { return &c.trim.max_iterations; }),
+      NumberField("controls.theta0_deg", [](Case& c) { return &c.controls.theta0_deg; }),
+      NumberField("controls.theta1c_deg", [](Case& c) { return &c.controls.theta1c_deg; }),
+      NumberField("controls.theta1s_deg", [](Case& c) { return &c.controls.theta1s_deg; }),
+      NumberField("controls.shaft_deg", [](Case& c) { return &c.controls.shaft_deg; }),
+      NumberField("controls.lambda", [](Case& c) { return &c.controls.lambda; }),
   };
   return *schema;
 }

@@ -38,8 +38,9 @@ nlohmann::json TrimJson(double mu, const TrimResult& t) {
           {"message", t.message}};
 }
 
-std::string TrimTable(const std::string& case_name, double mu, const TrimResult& t) {
-  std::string s = fmt::format("Propulsive trim of '{}' at mu = {}{}\n\n", case_name, mu,
+std::string TrimTable(const std::string& case_name, double mu, const TrimResult& t,
+                      const std::string& title) {
+  std::string s = fmt::format("{} of '{}' at mu = {}{}\n\n", title, case_name, mu,
                               t.converged ? "" : fmt::format(" ({})", kNotAResult));
   s += fmt::format("  collective  theta0   {} deg\n", Cell(t.theta0 * kRadToDeg, 10, 4));
   s += fmt::format("  cyclic      theta1c  {} deg\n", Cell(t.theta1c * kRadToDeg, 10, 4));
@@ -71,6 +72,16 @@ nlohmann::json ExponentsJson(const std::vector<IdentifiedMode>& modes) {
     a.push_back(e);
   }
   return a;
+}
+
+const char* TrimTypeName(TrimType t) {
+  switch (t) {
+    case TrimType::kCoupled: return "coupled";
+    case TrimType::kWindTunnel: return "wind-tunnel";
+    case TrimType::kFixed: return "fixed";
+    case TrimType::kPropulsive: break;
+  }
+  return "propulsive";
 }
 
 nlohmann::json CoefficientsJson(const HubLoadCoefficients& h) {
@@ -118,7 +129,7 @@ nlohmann::json AnalysisJson(const std::string& case_name, const AnalysisResult& 
   j["case"] = case_name;
   j["mu"] = r.mu;
   j["trim"] = TrimJson(r.mu, r.trim);
-  j["trim"]["type"] = r.rigid_trim.residual_history.empty() ? "propulsive" : "coupled";
+  j["trim"]["type"] = TrimTypeName(r.trim_type);
   j["trim"]["hub_loads"] = HubLoadsJson(r.hub_loads);
   if (!r.rigid_trim.residual_history.empty())
     j["trim"]["rigid_trim"] = TrimJson(r.mu, r.rigid_trim);
@@ -157,19 +168,29 @@ nlohmann::json AnalysisJson(const std::string& case_name, const AnalysisResult& 
 
 std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r) {
   std::string s;
+  if (r.trim_type != TrimType::kPropulsive) {
+    s += fmt::format("Trim type '{}': {}\n", TrimTypeName(r.trim_type),
+                     r.trim_type == TrimType::kCoupled
+                         ? "the propulsive trim with the analysed blade's own mean hub loads"
+                     : r.trim_type == TrimType::kWindTunnel
+                         ? "given shaft angle; thrust and zero 1/rev flapping of the analysed blade"
+                         : "the given controls; inflow given or from momentum theory");
+  }
   if (!r.rigid_trim.residual_history.empty()) {
-    s += "Coupled trim: the propulsive trim with the analysed blade's own mean hub loads,\n";
-    s += fmt::format("from the rigid-blade trim (theta0 {:.4f}, theta1c {:.4f}, theta1s {:.4f}, "
+    s += fmt::format("started from the rigid-blade trim (theta0 {:.4f}, theta1c {:.4f}, theta1s {:.4f}, "
                      "alpha_R {:.4f} deg, lambda {:.6f})\n",
                      r.rigid_trim.theta0 * kRadToDeg, r.rigid_trim.theta1c * kRadToDeg,
                      r.rigid_trim.theta1s * kRadToDeg, r.rigid_trim.alpha_R * kRadToDeg,
                      r.rigid_trim.lambda);
+  }
+  if (r.trim_type != TrimType::kPropulsive) {
     s += "  Newton iterate  max |residual|\n";
     for (size_t i = 0; i < r.trim.residual_history.size(); ++i)
       s += fmt::format("  {:>14} {:>15.3e}\n", i, r.trim.residual_history[i]);
     s += "\n";
   }
-  s += TrimTable(case_name, r.mu, r.trim);
+  s += TrimTable(case_name, r.mu, r.trim,
+                 r.trim_type == TrimType::kFixed ? "Fixed controls" : "Trim");
   if (!r.trim.converged) return s;
   s += fmt::format("\nPeriodic response: {} in {} quasilinearization iterations\n",
                    r.response.converged ? "converged" : "NOT CONVERGED",

@@ -13,7 +13,8 @@ namespace rotoraero {
 // {"mu":..,"theta0_deg":..,"theta1c_deg":..,"theta1s_deg":..,"alpha_deg":..,
 //  "lambda":..,"iterations":..,"converged":..,"residual":..,"message":..}
 nlohmann::json TrimJson(double mu, const TrimResult& t);
-std::string TrimTable(const std::string& case_name, double mu, const TrimResult& t);
+std::string TrimTable(const std::string& case_name, double mu, const TrimResult& t,
+                      const std::string& title = "Propulsive trim");
 
 // trim.hub_loads of the analyze document: {"available", "blades", "CT", "CH", "CY", "CMx",
 // "CMy", "vibratory": {"per_rev", "CT", ...}} or {"available": false, "note"}.

@@ -26,8 +26,8 @@ RigidFlapParameters FromCase(const Case& c, const RigidFlapControls& controls) {
 }  // namespace
 
 RigidFlap::RigidFlap(const RigidFlapParameters& parameters) : p_(parameters) {
-  if (!(p_.lock_number > 0.0)) {
-    throw InputError("", "model.lock_number", fmt::format("must be > 0, got {}", p_.lock_number));
+  if (!(p_.lock_number >= 0.0)) {
+    throw InputError("", "model.lock_number", fmt::format("must be >= 0, got {}", p_.lock_number));
   }
   if (!(p_.flap_frequency > 0.0)) {
     throw InputError("", "model.flap_frequency",

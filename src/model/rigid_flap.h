@@ -24,7 +24,7 @@
 namespace rotoraero {
 
 struct RigidFlapParameters {
-  double lock_number = 5.5;     // gamma, > 0
+  double lock_number = 5.5;     // gamma, >= 0 (0: vacuum, beta'' + p^2 beta = 0)
   double flap_frequency = 1.0;  // p, per rev, > 0
   double mu = 0.0;              // advance ratio, >= 0
   double theta0 = 0.0;          // collective pitch, rad

@@ -1,12 +1,16 @@
 #include "solve/analysis.h"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <tuple>
+
 #include "core/constants.h"
 #include "core/error.h"
 #include "core/format.h"
-
-#include <algorithm>
-#include <functional>
-#include <limits>
 #include "fem/modes.h"
 #include "model/rigid_flap.h"
 #include "solve/mode_continuation.h"
@@ -65,32 +69,62 @@ TraceCheck CheckTrace(const QuasilinearizationReport& response) {
   return t;
 }
 
-TrimResult TrimCase(const Case& c, const Structure& s, double mu) {
-  if (c.rotor.lock_number <= 0.0)
-    throw InputError(c.source, "rotor.lock_number",
-                     "trim needs air: the Lock number must be > 0, got 0");
-  RigidBladeRotor rotor = RigidBladeRotorFromCase(c.rotor, FlapFrequency(s));
-  rotor.precone = c.blade.precone_deg * kDegToRad;
-  return TrimRigidBlade(rotor, mu, c.trim);
+TrimVector ControlGuess(const Case& c, TrimVector x) {
+  const ControlInputs& u = c.controls;
+  if (u.theta0_deg) x(kTrimTheta0) = *u.theta0_deg * kDegToRad;
+  if (u.theta1c_deg) x(kTrimTheta1c) = *u.theta1c_deg * kDegToRad;
+  if (u.theta1s_deg) x(kTrimTheta1s) = *u.theta1s_deg * kDegToRad;
+  if (u.shaft_deg) x(kTrimAlphaR) = *u.shaft_deg * kDegToRad;
+  if (u.lambda) x(kTrimLambda) = *u.lambda;
+  return x;
 }
 
 namespace {
 
-// The periodic response of the analysed blade at trim unknowns x and its hub loads.
+// The rigid-blade propulsive trim of `rotor`, from the case's [controls] where given.
+TrimResult RigidTrim(const Case& c, const RigidBladeRotor& rotor, double mu) {
+  const TrimVector initial = ControlGuess(c, RigidBladeInitialGuess(rotor, mu));
+  return TrimRigidBlade(rotor, mu, c.trim, &initial);
+}
+
+}  // namespace
+
+TrimResult TrimCase(const Case& c, const Structure& s, double mu) {
+  if (!(c.rotor.lock_number > 0.0))
+    throw InputError(c.source, "rotor.lock_number",
+                     "trim needs air: the Lock number must be > 0, got 0");
+  RigidBladeRotor rotor = RigidBladeRotorFromCase(c.rotor, FlapFrequency(s));
+  rotor.precone = c.blade.precone_deg * kDegToRad;
+  return RigidTrim(c, rotor, mu);
+}
+
+namespace {
+
+// The periodic response of the analysed blade at trim unknowns x, its hub loads and
+// its first-harmonic (tip) flapping.
 struct CoupledEvaluation {
   QuasilinearizationReport response;
   RotorHubLoads loads;
+  double flap1c = 0.0, flap1s = 0.0;
 };
 using CoupledSolve =
     std::function<CoupledEvaluation(const TrimVector& x, const PeriodicInterpolant* warm)>;
 
-// Central-difference step of the coupled trim's Jacobian (rad, inflow ratio): its
+// Central-difference step of the response trims' Jacobians (rad, inflow ratio): its
 // truncation error (h^2 ~ 1e-8, relative) and the response's convergence error over h
 // (~1e-12 / 1e-4 in C_T) both far below the 1e-6 the loads are trimmed to.
 constexpr double kCoupledStep = 1e-4;
-// The response tolerance of the coupled trim's evaluations, at most (the hub loads must
+// The response tolerance of the response trims' evaluations, at most (the hub loads must
 // be repeatable well below the trim tolerance for the difference Jacobian).
 constexpr double kCoupledResponseTolerance = 1e-8;
+
+// An evaluation of a response trim needs the response only: accepted once the response
+// has converged, even if the exponents (which may jump where a pair locks at j/2 per rev,
+// e.g. flap1 in hover) have not.
+bool ResponseConverged(const QuasilinearizationReport& r) {
+  return r.converged || (!r.history.empty() && !r.response.empty() &&
+                         r.history.back().response_change < kCoupledResponseTolerance);
+}
 
 QuasilinearizationOptions CoupledResponseOptions(const SolutionOptions& s) {
   QuasilinearizationOptions o = QuasilinearizationOptionsFrom(s);
@@ -98,66 +132,211 @@ QuasilinearizationOptions CoupledResponseOptions(const SolutionOptions& s) {
   return o;
 }
 
-// The coupled trim (docs/theory.md, "Trim types", Eq. (A25)): the propulsive trim
-// equations R1-R5 with the analysed blade's own mean hub loads (H1) in place of the
-// rigid blade's, Newton with a central-difference Jacobian, from the rigid trim; every
-// evaluation is a converged periodic response started from the previous one. An
-// evaluation that does not converge gives a non-finite residual (the step is refused,
-// or the trim fails with its history).
-TrimResult CoupledTrim(const Case& c, double mu, const TrimResult& rigid,
-                       const CoupledSolve& solve) {
-  const PropulsiveTrimTarget target{mu, c.rotor.thrust_coefficient, c.rotor.flat_plate_area};
-  PeriodicInterpolant warm;
-  bool have_warm = false;
-  HubLoadsFunction loads = [&](const TrimVector& x) {
-    CoupledEvaluation e = solve(x, have_warm ? &warm : nullptr);
-    if (!e.response.converged || !e.loads.available) {
-      const double nan = std::numeric_limits<double>::quiet_NaN();
-      return HubLoads{nan, nan, nan, nan};
+// First harmonics (cos, sin) of a periodic function sampled at 64 azimuths.
+template <class F>
+std::pair<double, double> FirstHarmonics(F&& f) {
+  constexpr int m = 64;
+  double c = 0.0, s = 0.0;
+  for (int k = 0; k < m; ++k) {
+    const double psi = 2 * kPi * k / m, v = f(psi);
+    c += 2.0 / m * v * std::cos(psi);
+    s += 2.0 / m * v * std::sin(psi);
+  }
+  return {c, s};
+}
+
+HubLoads MeanLoads(const RotorHubLoads& h) {
+  return {.thrust = h.mean.CT, .h_force = h.mean.CH, .pitch_moment = h.mean.CMy,
+          .roll_moment = h.mean.CMx};
+}
+
+// The trim equations of the analysed model's periodic response (docs/theory.md, "Trim
+// types", Eqs. (A25)-(A27)): residual rows from one evaluation at x, warm-started from
+// the last good one; Newton with central differences in the unknowns not `pinned` (a
+// pinned unknown has the row x_j - given_j: its column is e_j, its step zero). An
+// evaluation whose response does not converge gives a non-finite residual (the step is
+// halved, or the trim fails with its residual history).
+class ResponseTrimEquations : public TrimEquations {
+ public:
+  using Rows = std::function<TrimVector(const TrimVector& x, const CoupledEvaluation& e)>;
+  ResponseTrimEquations(CoupledSolve solve, Rows rows, std::array<bool, kTrimSize> pinned)
+      : solve_(std::move(solve)), rows_(std::move(rows)), pinned_(pinned) {}
+
+  TrimVector Residual(const TrimVector& x) const override {
+    CoupledEvaluation e = solve_(x, have_warm_ ? &warm_ : nullptr);
+    if (!ResponseConverged(e.response))
+      return TrimVector::Constant(std::numeric_limits<double>::quiet_NaN());
+    warm_ = e.response.response;
+    have_warm_ = true;
+    return rows_(x, e);
+  }
+
+  TrimMatrix Jacobian(const TrimVector& x) const override {
+    TrimMatrix j = TrimMatrix::Zero();
+    for (int c = 0; c < kTrimSize; ++c) {
+      if (pinned_[c]) {
+        j(c, c) = 1.0;
+        continue;
+      }
+      TrimVector xp = x, xm = x;
+      xp(c) += kCoupledStep;
+      xm(c) -= kCoupledStep;
+      j.col(c) = (Residual(xp) - Residual(xm)) / (2.0 * kCoupledStep);
     }
-    warm = e.response.response;
-    have_warm = true;
-    return HubLoads{.thrust = e.loads.mean.CT, .h_force = e.loads.mean.CH,
-                    .pitch_moment = e.loads.mean.CMy, .roll_moment = e.loads.mean.CMx};
+    return j;
+  }
+
+ private:
+  CoupledSolve solve_;
+  Rows rows_;
+  std::array<bool, kTrimSize> pinned_;
+  mutable PeriodicInterpolant warm_;
+  mutable bool have_warm_ = false;
+};
+
+// The trims of the analysed model itself (trim.type coupled, wind-tunnel, fixed) from
+// the unknowns `initial` (for fixed: the given controls).
+TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
+                        const CoupledSolve& solve, bool air) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double ct_target = c.rotor.thrust_coefficient;
+  const std::optional<double> lambda_given =
+      air ? c.controls.lambda : std::optional<double>(c.controls.lambda.value_or(0.0));
+  // Row 5: the given inflow, or Glauert's (A17) with the blade's own thrust.
+  auto inflow_row = [&](const TrimVector& x, const CoupledEvaluation& e) {
+    if (lambda_given) return x(kTrimLambda) - *lambda_given;
+    if (!e.loads.available) return nan;
+    return GlauertResidual(x(kTrimLambda), e.loads.mean.CT, mu, x(kTrimAlphaR));
   };
-  TrimResult t = TrimPropulsive(target, loads, rigid.x(), c.trim, kCoupledStep);
-  t.message = "coupled " + t.message;
+  ResponseTrimEquations::Rows rows;
+  std::array<bool, kTrimSize> pinned{};
+  std::string name;
+  const TrimType type = c.trim.type;
+  if (type == TrimType::kCoupled) {
+    name = "coupled trim";
+    const PropulsiveTrimTarget target{mu, ct_target, c.rotor.flat_plate_area};
+    rows = [target](const TrimVector& x, const CoupledEvaluation& e) {
+      if (!e.loads.available) return TrimVector::Constant(std::numeric_limits<double>::quiet_NaN()).eval();
+      return PropulsiveTrimResidual(target, x, MeanLoads(e.loads));
+    };
+  } else if (type == TrimType::kWindTunnel) {
+    name = "wind-tunnel trim";
+    const double shaft = initial(kTrimAlphaR);
+    pinned[kTrimAlphaR] = true;
+    pinned[kTrimLambda] = lambda_given.has_value();
+    rows = [=](const TrimVector& x, const CoupledEvaluation& e) {
+      TrimVector r;
+      r << (e.loads.available ? e.loads.mean.CT - ct_target : nan), e.flap1c, e.flap1s,
+          x(kTrimAlphaR) - shaft, inflow_row(x, e);
+      return r;
+    };
+  } else {
+    name = "fixed controls";
+    for (int i = 0; i < kTrimSize; ++i) pinned[i] = i != kTrimLambda || lambda_given;
+    rows = [=](const TrimVector& x, const CoupledEvaluation& e) {
+      TrimVector r = x - initial;
+      r(kTrimLambda) = inflow_row(x, e);
+      return r;
+    };
+  }
+  TrimResult t;
+  if (std::all_of(pinned.begin(), pinned.end(), [](bool p) { return p; })) {
+    // Nothing to solve: the controls and the inflow are given.
+    t.theta0 = initial(kTrimTheta0);
+    t.theta1c = initial(kTrimTheta1c);
+    t.theta1s = initial(kTrimTheta1s);
+    t.alpha_R = initial(kTrimAlphaR);
+    t.lambda = initial(kTrimLambda);
+    t.converged = true;
+    t.residual_history = {0.0};
+    t.message = air ? "fixed controls and inflow" : "fixed controls, no air";
+    return t;
+  }
+  const ResponseTrimEquations equations(solve, rows, pinned);
+  t = SolveTrim(equations, initial, c.trim);
+  t.message = name + ": " + t.message;
   return t;
+}
+
+// The unknowns a response trim starts from: the rigid trim where it converged (coupled,
+// wind-tunnel), the case's [controls] over them; for wind-tunnel and fixed the given
+// shaft angle, and the inflow given or Glauert's (A17) at the target thrust.
+TrimVector ResponseTrimStart(const Case& c, double mu, const TrimResult* rigid,
+                             const TrimVector& fallback) {
+  TrimVector x = rigid && rigid->converged ? rigid->x() : fallback;
+  x = ControlGuess(c, x);
+  if (c.trim.type != TrimType::kCoupled) {
+    x(kTrimAlphaR) = c.controls.shaft_deg.value_or(0.0) * kDegToRad;
+    x(kTrimLambda) = c.controls.lambda.value_or(
+        GlauertInflow(c.rotor.thrust_coefficient, mu, x(kTrimAlphaR)));
+  }
+  return x;
+}
+
+OperatingPoint PointOf(const TrimVector& x, double mu) {
+  return {.theta0 = x(kTrimTheta0), .theta1c = x(kTrimTheta1c), .theta1s = x(kTrimTheta1s),
+          .mu = mu, .lambda = x(kTrimLambda)};
+}
+
+// Fills the trim's loads with the analysed model's own (types other than propulsive).
+void TrimLoadsFromResponse(AnalysisResult* r) {
+  if (!r->hub_loads.available) return;
+  r->trim.hub = MeanLoads(r->hub_loads);
+  r->trim.weight_coefficient = r->trim.hub.thrust * std::cos(r->trim.alpha_R) -
+                               r->trim.hub.h_force * std::sin(r->trim.alpha_R);
 }
 
 void AnalyzeElastic(const Case& c, const Structure& s, double mu,
                     const AnalysisOptions& options, AnalysisResult* out) {
   AnalysisResult& r = *out;
-  if (!TakeTrim(InPhase(Phase::kTrim, [&] { return TrimCase(c, s, mu); }), mu, &r)) return;
+  r.mu = mu;
+  r.trim_type = c.trim.type;
+  const bool air = c.rotor.lock_number > 0.0;
+  TrimVector start;
+  if (c.trim.type != TrimType::kFixed) {
+    TrimResult rigid = InPhase(Phase::kTrim, [&] { return TrimCase(c, s, mu); });
+    if (c.trim.type == TrimType::kPropulsive) {
+      if (!TakeTrim(std::move(rigid), mu, &r)) return;
+      start = r.trim.x();
+    } else {
+      start = ResponseTrimStart(c, mu, &rigid, rigid.x());
+      r.rigid_trim = std::move(rigid);
+    }
+  } else {
+    start = ResponseTrimStart(c, mu, nullptr, TrimVector::Zero());
+  }
 
-  // Modes at the trimmed collective (Celi & Friedmann), then the blade system.
+  // Modes at the (starting) collective (Celi & Friedmann), then the blade system. A
+  // response trim keeps this basis, so that the reported response is the one trimmed.
   auto system = InPhase(Phase::kModes, [&] {
-    return MakeBladeSystem(c, s, r.point, SystemOptionsFrom(c.solution), &r.basis_modes);
+    return MakeBladeSystem(c, s, PointOf(start, mu), SystemOptionsFrom(c.solution),
+                           &r.basis_modes);
   });
-  if (c.trim.type == TrimType::kCoupled) {
-    // The basis stays that of the rigid trim's collective: the trimmed loads are those
-    // of the response reported.
+  const Mesh& mesh = s.mesh;
+  const double tip = mesh.length();
+  const int n = system->num_coordinates();
+  const Eigen::RowVectorXd rw = mesh.FieldRow(kW, tip) * system->basis();
+  if (c.trim.type != TrimType::kPropulsive) {
     const QuasilinearizationOptions qo = CoupledResponseOptions(c.solution);
     const CoupledSolve solve = [&](const TrimVector& x, const PeriodicInterpolant* warm) {
-      system->set_operating_point({.theta0 = x(kTrimTheta0), .theta1c = x(kTrimTheta1c),
-                                   .theta1s = x(kTrimTheta1s), .mu = mu,
-                                   .lambda = x(kTrimLambda)});
+      system->set_operating_point(PointOf(x, mu));
       CoupledEvaluation e;
       e.response = SolvePeriodicResponse(*system, qo, warm);
-      if (e.response.converged)
+      if (ResponseConverged(e.response)) {
         e.loads = ElasticBladeHubLoads(*system, e.response, c.rotor.blades);
+        std::tie(e.flap1c, e.flap1s) =
+            FirstHarmonics([&](double psi) { return rw.dot(e.response.q(psi).head(n)); });
+      }
       return e;
     };
-    TrimResult coupled = InPhase(Phase::kTrim, [&] { return CoupledTrim(c, mu, r.trim, solve); });
-    r.rigid_trim = r.trim;
-    if (!TakeTrim(std::move(coupled), mu, &r)) return;
-    system->set_operating_point(r.point);
-    r.response = InPhase(Phase::kSolver, [&] { return solve(r.trim.x(), nullptr).response; });
-  } else {
-    r.response = InPhase(Phase::kSolver, [&] {
-      return SolvePeriodicResponse(*system, QuasilinearizationOptionsFrom(c.solution));
-    });
+    TrimResult t = InPhase(Phase::kTrim, [&] { return ResponseTrim(c, mu, start, solve, air); });
+    if (!TakeTrim(std::move(t), mu, &r)) return;
   }
+  // The reported response and exponents: the case's own solution options, as any analysis.
+  system->set_operating_point(r.point);
+  r.response = InPhase(Phase::kSolver, [&] {
+    return SolvePeriodicResponse(*system, QuasilinearizationOptionsFrom(c.solution));
+  });
   if (!r.response.converged) r.failure = "quasilinearization: " + r.response.message;
 
   r.reference = system->Modes();
@@ -171,13 +350,11 @@ void AnalyzeElastic(const Case& c, const Structure& s, double mu,
     r.hub_loads.note = "the periodic response did not converge";
   }
 
+  if (c.trim.type != TrimType::kPropulsive) TrimLoadsFromResponse(&r);
+
   // Tip response.
-  const Mesh& mesh = s.mesh;
-  const double tip = mesh.length();
-  Eigen::RowVectorXd rw = mesh.FieldRow(kW, tip) * system->basis();
   Eigen::RowVectorXd rv = mesh.FieldRow(kV, tip) * system->basis();
   Eigen::RowVectorXd rp = mesh.FieldRow(kPhi, tip) * system->basis();
-  const int n = system->num_coordinates();
   if (!r.response.response.empty()) {
     for (int i = 0; i < options.tip_points; ++i) {
       double psi = 2 * kPi * i / (options.tip_points - 1);
@@ -192,34 +369,52 @@ void AnalyzeElastic(const Case& c, const Structure& s, double mu,
 
 void AnalyzeRigid(const Case& c, double mu, AnalysisResult* out) {
   AnalysisResult& r = *out;
+  r.mu = mu;
+  r.trim_type = c.trim.type;
   RotorProperties rotor = c.rotor;
   rotor.lock_number = c.model.lock_number;
-  TrimResult trim = InPhase(Phase::kTrim, [&] {
-    return TrimRigidBlade(RigidBladeRotorFromCase(rotor, c.model.flap_frequency), mu, c.trim);
-  });
-  if (!TakeTrim(std::move(trim), mu, &r)) return;
+  const bool air = c.model.lock_number > 0.0;
   Case at = c;
   at.flight.mu = mu;
-  if (c.trim.type == TrimType::kCoupled) {
+  auto controls = [](const TrimVector& x) {
+    return RigidFlapControls{.theta0 = x(kTrimTheta0), .theta1c = x(kTrimTheta1c),
+                             .theta1s = x(kTrimTheta1s), .twist = 0.0,
+                             .inflow = x(kTrimLambda)};
+  };
+  if (c.trim.type == TrimType::kPropulsive) {
+    TrimResult trim = InPhase(Phase::kTrim, [&] {
+      return RigidTrim(c, RigidBladeRotorFromCase(rotor, c.model.flap_frequency), mu);
+    });
+    if (!TakeTrim(std::move(trim), mu, &r)) return;
+  } else {
+    TrimVector start;
+    if (c.trim.type == TrimType::kFixed) {
+      start = ResponseTrimStart(c, mu, nullptr, TrimVector::Zero());
+    } else {
+      const RigidBladeRotor rb = RigidBladeRotorFromCase(rotor, c.model.flap_frequency);
+      TrimResult rigid = InPhase(Phase::kTrim, [&] { return RigidTrim(c, rb, mu); });
+      start = ResponseTrimStart(c, mu, &rigid, RigidBladeInitialGuess(rb, mu));
+      r.rigid_trim = std::move(rigid);
+    }
     const QuasilinearizationOptions qo = CoupledResponseOptions(c.solution);
     const CoupledSolve solve = [&](const TrimVector& x, const PeriodicInterpolant* warm) {
-      RigidFlap sys(at, {.theta0 = x(kTrimTheta0), .theta1c = x(kTrimTheta1c),
-                         .theta1s = x(kTrimTheta1s), .twist = 0.0, .inflow = x(kTrimLambda)});
+      RigidFlap sys(at, controls(x));
       CoupledEvaluation e;
       e.response = SolvePeriodicResponse(sys, qo, warm);
-      if (e.response.converged) e.loads = RigidFlapHubLoads(sys, c.rotor, e.response);
+      if (ResponseConverged(e.response)) {
+        e.loads = RigidFlapHubLoads(sys, c.rotor, e.response);
+        std::tie(e.flap1c, e.flap1s) =
+            FirstHarmonics([&](double psi) { return e.response.q(psi)(0); });
+      }
       return e;
     };
-    TrimResult coupled = InPhase(Phase::kTrim, [&] { return CoupledTrim(c, mu, r.trim, solve); });
-    r.rigid_trim = r.trim;
-    if (!TakeTrim(std::move(coupled), mu, &r)) return;
+    TrimResult t = InPhase(Phase::kTrim, [&] { return ResponseTrim(c, mu, start, solve, air); });
+    if (!TakeTrim(std::move(t), mu, &r)) return;
   }
-  RigidFlap system(at, {.theta0 = r.trim.theta0, .theta1c = r.trim.theta1c,
-                        .theta1s = r.trim.theta1s, .twist = 0.0, .inflow = r.trim.lambda});
-  const QuasilinearizationOptions qo = c.trim.type == TrimType::kCoupled
-                                           ? CoupledResponseOptions(c.solution)
-                                           : QuasilinearizationOptionsFrom(c.solution);
-  r.response = InPhase(Phase::kSolver, [&] { return SolvePeriodicResponse(system, qo); });
+  RigidFlap system(at, controls(r.trim.x()));
+  r.response = InPhase(Phase::kSolver, [&] {
+    return SolvePeriodicResponse(system, QuasilinearizationOptionsFrom(c.solution));
+  });
   if (!r.response.converged) r.failure = "quasilinearization: " + r.response.message;
   r.reference = system.Modes();
   if (!r.response.exponents().empty()) {
@@ -231,6 +426,7 @@ void AnalyzeRigid(const Case& c, double mu, AnalysisResult* out) {
   } else {
     r.hub_loads.note = "the periodic response did not converge";
   }
+  if (c.trim.type != TrimType::kPropulsive) TrimLoadsFromResponse(&r);
   if (!r.response.response.empty()) {
     for (int i = 0; i < 73; ++i) {
       double psi = 2 * kPi * i / 72;
@@ -254,7 +450,7 @@ AnalysisResult Analyze(const Case& c, const Structure& s, double mu,
 }
 
 AnalysisResult AnalyzeRigidFlap(const Case& c, double mu) {
-  if (c.model.lock_number <= 0.0)
+  if (c.model.lock_number <= 0.0 && c.trim.type != TrimType::kFixed)
     throw InputError(c.source, "model.lock_number",
                      "trim needs air: the Lock number must be > 0, got 0");
   if (c.trim.type == TrimType::kCoupled && !(c.model.flap_frequency > 1.0))

@@ -34,8 +34,9 @@ struct TraceCheck {
 
 struct AnalysisResult {
   double mu = 0.0;
+  TrimType trim_type = TrimType::kPropulsive;
   TrimResult trim;  // the trim the blade is analysed at (trim.type)
-  // trim.type = "coupled": the rigid-blade trim it started from (else not converged, empty).
+  // coupled, wind-tunnel: the rigid-blade trim they started from (where it converged).
   TrimResult rigid_trim;
   OperatingPoint point;
   std::vector<Mode> basis_modes;  // the modes of the basis (coupled or uncoupled)
@@ -70,9 +71,18 @@ std::vector<IdentifiedMode> LabelModes(const QuasilinearizationReport& response,
 // The trace identity of the last linearization of `response` (NaN if there is none).
 TraceCheck CheckTrace(const QuasilinearizationReport& response);
 
-// The trim alone.
+// The rigid-blade propulsive trim alone (whatever trim.type), from the case's [controls]
+// where given.
 TrimResult TrimCase(const Case& c, const Structure& s, double mu);
 
+// x with the case's [controls] in place where given (degrees to radians).
+TrimVector ControlGuess(const Case& c, TrimVector x);
+
+// The analysis of a case by trim.type (docs/theory.md, "Trim types"): propulsive, the
+// rigid-blade trim; coupled, wind-tunnel and fixed, trims of the analysed model's own
+// periodic response (each evaluation a converged response), the modal basis at the
+// rigid trim's (or the given) collective.
+//
 // The textbook rigid flapping blade ([model] type = "rigid-flap"): trimmed with the same
 // rigid-blade propulsive trim (Lock number and flap frequency of [model]), then its
 // periodic response and Floquet exponents through the same solvers. The tip response's

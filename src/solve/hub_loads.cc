@@ -146,6 +146,10 @@ RotorHubLoads RigidFlapHubLoads(const RigidFlap& system, const RotorProperties& 
     return none;
   }
   const RigidFlapParameters& pr = system.parameters();
+  if (!(pr.lock_number > 0.0)) {
+    none.note = "no air (Lock number 0): the coefficients by rho are undefined";
+    return none;
+  }
   const double gamma = pr.lock_number, mu = pr.mu, a = rotor.lift_slope;
   const double delta = rotor.drag_coefficient / a;
   const double p2 = pr.flap_frequency * pr.flap_frequency;

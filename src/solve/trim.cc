@@ -307,9 +307,11 @@ TrimVector RigidBladeInitialGuess(const RigidBladeRotor& rotor, double mu) {
   return x;
 }
 
-TrimResult TrimRigidBlade(const RigidBladeRotor& rotor, double mu, const TrimOptions& options) {
+TrimResult TrimRigidBlade(const RigidBladeRotor& rotor, double mu, const TrimOptions& options,
+                          const TrimVector* initial) {
   const RigidBladeTrimEquations equations(rotor, mu);
-  TrimResult result = SolveTrim(equations, RigidBladeInitialGuess(rotor, mu), options);
+  TrimResult result =
+      SolveTrim(equations, initial ? *initial : RigidBladeInitialGuess(rotor, mu), options);
   RigidBladeFlapping f;
   const HubLoads hub = RigidBladeHubLoads(rotor, mu, result.x(), &f);
   FillLoads(hub, &result);

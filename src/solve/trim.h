@@ -219,7 +219,8 @@ TrimVector RigidBladeInitialGuess(const RigidBladeRotor& rotor, double mu);
 
 // The rigid-blade propulsive trim at advance ratio mu in [0, 1]. Throws InputError for
 // invalid input; non-convergence is reported in the result.
+// `initial`, if given, replaces RigidBladeInitialGuess (e.g. the case's [controls]).
 TrimResult TrimRigidBlade(const RigidBladeRotor& rotor, double mu,
-                          const TrimOptions& options = {});
+                          const TrimOptions& options = {}, const TrimVector* initial = nullptr);
 
 }  // namespace rotoraero

@@ -32,3 +32,30 @@ TEST(CoupledTrimTest, StiffInplaneBladeMeetsTheTargetsWithItsOwnHubLoads) {
 
 }  // namespace
 }  // namespace rotoraero
+
+namespace rotoraero {
+namespace {
+
+// Wind-tunnel trim of the elastic blade: the target thrust and no first harmonics of the
+// tip flap, at the given shaft angle.
+TEST(WindTunnelTrimTest, StiffInplaneBladeMeetsTheTargets) {
+  const Case c = LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml",
+                          {"trim.type=wind-tunnel", "controls.shaft_deg=-4", "solution.modes=6"});
+  const Structure s = BuildStructure(c);
+  const AnalysisResult r = Analyze(c, s, 0.3);
+  ASSERT_TRUE(r.ok()) << r.failure;
+  EXPECT_NEAR(r.hub_loads.mean.CT, c.rotor.thrust_coefficient, 1e-9);
+  double w1c = 0.0, w1s = 0.0;
+  const int m = 72;  // the tip response's 73 points, 0 to 360 deg
+  for (int k = 0; k < m; ++k) {
+    const double psi = r.tip.psi_deg[k] * kDegToRad;
+    w1c += 2.0 / m * r.tip.flap[k] * std::cos(psi);
+    w1s += 2.0 / m * r.tip.flap[k] * std::sin(psi);
+  }
+  EXPECT_LT(std::abs(w1c), 1e-7);
+  EXPECT_LT(std::abs(w1s), 1e-7);
+  EXPECT_NEAR(r.trim.alpha_R * kRadToDeg, -4.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace rotoraero
