@@ -110,13 +110,16 @@ struct CoupledEvaluation {
 using CoupledSolve =
     std::function<CoupledEvaluation(const TrimVector& x, const PeriodicInterpolant* warm)>;
 
-// Central-difference step of the response trims' Jacobians (rad, inflow ratio): its
-// truncation error (h^2 ~ 1e-8, relative) and the response's convergence error over h
-// (~1e-12 / 1e-4 in C_T) both far below the 1e-6 the loads are trimmed to.
+// The response trims' evaluations: quasilinearization to a change of at most 1e-6
+// (quadratic convergence leaves the iterate's own error far smaller), whose floor is
+// the integrator's reproducibility (~5e-7 relative for the soft in-plane blade in
+// hover: the adaptive step sequence differs between iterations), so the hub loads are
+// repeatable to ~3e-9 in C_T. Hence the Jacobian's central-difference step h = 1e-4
+// (rad, inflow ratio: noise / h ~ 3e-5, truncation h^2 ~ 1e-8, relative) and a floor
+// of 1e-9 on the trim tolerance of these trims (docs/theory.md, "Trim types").
 constexpr double kCoupledStep = 1e-4;
-// The response tolerance of the response trims' evaluations, at most (the hub loads must
-// be repeatable well below the trim tolerance for the difference Jacobian).
-constexpr double kCoupledResponseTolerance = 1e-8;
+constexpr double kCoupledResponseTolerance = 1e-6;
+constexpr double kResponseTrimTolerance = 1e-9;
 
 // An evaluation of a response trim needs the response only: accepted once the response
 // has converged, even if the exponents (which may jump where a pair locks at j/2 per rev,
@@ -226,8 +229,9 @@ TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
     pinned[kTrimLambda] = lambda_given.has_value();
     rows = [=](const TrimVector& x, const CoupledEvaluation& e) {
       TrimVector r;
-      r << (e.loads.available ? e.loads.mean.CT - ct_target : nan), e.flap1c, e.flap1s,
-          x(kTrimAlphaR) - shaft, inflow_row(x, e);
+      // The flap rows in thrust units (times C_T*), so that one tolerance serves.
+      r << (e.loads.available ? e.loads.mean.CT - ct_target : nan), ct_target * e.flap1c,
+          ct_target * e.flap1s, x(kTrimAlphaR) - shaft, inflow_row(x, e);
       return r;
     };
   } else {
@@ -253,7 +257,9 @@ TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
     return t;
   }
   const ResponseTrimEquations equations(solve, rows, pinned);
-  t = SolveTrim(equations, initial, c.trim);
+  TrimOptions options = c.trim;
+  options.tolerance = std::max(options.tolerance, kResponseTrimTolerance);
+  t = SolveTrim(equations, initial, options);
   t.message = name + ": " + t.message;
   return t;
 }

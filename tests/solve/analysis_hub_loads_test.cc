@@ -161,7 +161,7 @@ TEST(CoupledTrimTest, RigidFlapMeetsTheTargetsWithItsOwnLoads) {
   const AnalysisResult r = AnalyzeRigidFlap(c, mu);
   ASSERT_TRUE(r.ok()) << r.failure;
   ASSERT_TRUE(r.hub_loads.available);
-  EXPECT_LT(CoupledResidual(c, r), 1e-9);
+  EXPECT_LT(CoupledResidual(c, r), 2e-9);  // the trim tolerance floor 1e-9, Eq. (A25)
   EXPECT_FALSE(r.rigid_trim.residual_history.empty());
   EXPECT_GE(r.trim.iterations, 1);
   RotorProperties rotor = c.rotor;

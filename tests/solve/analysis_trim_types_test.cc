@@ -124,7 +124,7 @@ TEST(TrimTypesTest, FixedControlsInflowFromMomentumTheory) {
   EXPECT_NEAR(r.trim.theta0 * kRadToDeg, 8.0, 1e-12);
   EXPECT_NEAR(r.trim.alpha_R * kRadToDeg, -5.0, 1e-12);
   EXPECT_LT(std::abs(GlauertResidual(r.trim.lambda, r.hub_loads.mean.CT, mu, r.trim.alpha_R)),
-            1e-9);
+            2e-9);
   EXPECT_GT(r.hub_loads.mean.CT, 0.0);
 }
 
@@ -136,13 +136,15 @@ TEST(TrimTypesTest, WindTunnelTrimOfTheRigidBlade) {
   const double mu = 0.35;
   const AnalysisResult r = AnalyzeRigidFlap(c, mu);
   ASSERT_TRUE(r.ok()) << r.failure;
-  EXPECT_NEAR(r.hub_loads.mean.CT, c.rotor.thrust_coefficient, 1e-9);
+  // The trim tolerance 1e-9 (the flap rows are times C_T*), the reported response
+  // repeating the trimmed one to its convergence.
+  EXPECT_NEAR(r.hub_loads.mean.CT, c.rotor.thrust_coefficient, 2e-9);
   const auto [b1c, b1s] = Harmonics([&](double psi) { return r.response.q(psi)(0); });
-  EXPECT_LT(std::abs(b1c), 1e-8);
-  EXPECT_LT(std::abs(b1s), 1e-8);
+  EXPECT_LT(std::abs(b1c), 2e-9 / c.rotor.thrust_coefficient);
+  EXPECT_LT(std::abs(b1s), 2e-9 / c.rotor.thrust_coefficient);
   EXPECT_NEAR(r.trim.alpha_R * kRadToDeg, -3.0, 1e-12);
   EXPECT_LT(std::abs(GlauertResidual(r.trim.lambda, r.hub_loads.mean.CT, mu, r.trim.alpha_R)),
-            1e-9);
+            2e-9);
 }
 
 void ExpectKeyError(const std::string& name, const std::vector<std::string>& sets,
