@@ -110,15 +110,16 @@ struct CoupledEvaluation {
 using CoupledSolve =
     std::function<CoupledEvaluation(const TrimVector& x, const PeriodicInterpolant* warm)>;
 
-// The response trims' evaluations: quasilinearization to a change of at most 1e-6
-// (quadratic convergence leaves the iterate's own error far smaller), whose floor is
-// the integrator's reproducibility (~5e-7 relative for the soft in-plane blade in
-// hover: the adaptive step sequence differs between iterations), so the hub loads are
-// repeatable to ~3e-9 in C_T. Hence the Jacobian's central-difference step h = 1e-4
-// (rad, inflow ratio: noise / h ~ 3e-5, truncation h^2 ~ 1e-8, relative) and a floor
-// of 1e-9 on the trim tolerance of these trims (docs/theory.md, "Trim types").
+// The response trims' evaluations: quasilinearization to a change of at most 1e-5 (the
+// analysis default; quadratic convergence leaves the iterate's own error far smaller),
+// whose floor is the integrator's reproducibility (~1.5e-6 relative for the stiff blade
+// in hover with a small cyclic: the adaptive step sequence differs between iterations),
+// so that the mean hub loads repeat to ~1e-9 or better in C_T. Hence the Jacobian's
+// central-difference step h = 1e-4 (rad, inflow ratio: noise / h ~ 1e-5, truncation
+// h^2 ~ 1e-8, relative) and a floor of 1e-9 on the trim tolerance of these trims
+// (docs/theory.md, "Trim types").
 constexpr double kCoupledStep = 1e-4;
-constexpr double kCoupledResponseTolerance = 1e-6;
+constexpr double kCoupledResponseTolerance = 1e-5;
 constexpr double kResponseTrimTolerance = 1e-9;
 
 // An evaluation of a response trim needs the response only: accepted once the response
@@ -167,8 +168,13 @@ class ResponseTrimEquations : public TrimEquations {
 
   TrimVector Residual(const TrimVector& x) const override {
     CoupledEvaluation e = solve_(x, have_warm_ ? &warm_ : nullptr);
-    if (!ResponseConverged(e.response))
+    if (!ResponseConverged(e.response)) {
+      failure_ = "the periodic response at theta0 " + Num(x(kTrimTheta0) * kRadToDeg) +
+                 " theta1c " + Num(x(kTrimTheta1c) * kRadToDeg) + " theta1s " +
+                 Num(x(kTrimTheta1s) * kRadToDeg) + " deg, lambda " + Num(x(kTrimLambda)) +
+                 ": " + e.response.message;
       return TrimVector::Constant(std::numeric_limits<double>::quiet_NaN());
+    }
     warm_ = e.response.response;
     have_warm_ = true;
     return rows_(x, e);
@@ -194,6 +200,13 @@ class ResponseTrimEquations : public TrimEquations {
   Rows rows_;
   std::array<bool, kTrimSize> pinned_;
   mutable PeriodicInterpolant warm_;
+  mutable std::string failure_;
+
+ public:
+  // The last evaluation that failed ("" if none).
+  const std::string& failure() const { return failure_; }
+
+ private:
   mutable bool have_warm_ = false;
 };
 
@@ -261,6 +274,8 @@ TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
   options.tolerance = std::max(options.tolerance, kResponseTrimTolerance);
   t = SolveTrim(equations, initial, options);
   t.message = name + ": " + t.message;
+  if (!t.converged && !equations.failure().empty())
+    t.message += " (last failed evaluation: " + equations.failure() + ")";
   return t;
 }
 
