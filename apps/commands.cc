@@ -153,7 +153,8 @@ void RegisterAnalyze(CLI::App& app) {
   auto mu = std::make_shared<std::optional<double>>();
   auto out = std::make_shared<std::string>();
   AddCommon(cmd, args.get());
-  AddNumber(cmd, "--mu", mu.get(), 0.0, 1.0, "Advance ratio (default: the case's flight.mu)");
+  AddNumber(cmd, "--mu", mu.get(), 0.0, 3.0,
+            "Advance ratio (default: the case's flight.mu); above 1 only with trim.type = fixed");
   cmd->add_option("--output", *out,
                   "Also write DIR/tip_response.csv, DIR/exponents.csv and DIR/analysis.json");
   auto convergence = std::make_shared<bool>(false);
@@ -170,6 +171,7 @@ void RegisterAnalyze(CLI::App& app) {
         LoadCase(args->case_file, args->sets, ModelCheck(Use::kAnalysis, &structure, &warning));
     if (!warning.empty()) std::cerr << "rotoraero: warning: " << warning << "\n";
     double m = mu->value_or(c.flight.mu);
+    CheckAnalysisMu(c, m, "--mu");
     if (*convergence) {
       if (c.model.type != ModelType::kElasticBlade)
         throw InputError(args->case_file, "model.type",

@@ -377,7 +377,7 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "analyze",
       [](const PyCase& pc, std::optional<double> mu) {
-        if (mu) CheckNumber("mu", *mu, 0.0, 1.0);
+        if (mu) CheckNumber("mu", *mu, 0.0, 3.0);
         std::string warning;
         std::shared_ptr<AnalysisResult> r;
         std::string name;
@@ -387,6 +387,7 @@ PYBIND11_MODULE(_core, m) {
           Case c = Checked(pc, ModelCheck(CaseUse::kAnalysis, &s, &warning));
           name = c.name;
           const double m = mu.value_or(c.flight.mu);
+          CheckAnalysisMu(c, m, "mu =");
           r = std::make_shared<AnalysisResult>(c.model.type == ModelType::kRigidFlap
                                                    ? AnalyzeRigidFlap(c, m)
                                                    : Analyze(c, *s, m));

@@ -34,11 +34,13 @@ nlohmann::json TrimJson(double mu, const TrimResult& t) {
           {"iterations", t.iterations},
           {"converged", t.converged},
           {"residual", t.residuals.cwiseAbs().maxCoeff()},
+          {"residual_history", t.residual_history},
           {"message", t.message}};
 }
 
-std::string TrimTable(const std::string& case_name, double mu, const TrimResult& t) {
-  std::string s = fmt::format("Propulsive trim of '{}' at mu = {}{}\n\n", case_name, mu,
+std::string TrimTable(const std::string& case_name, double mu, const TrimResult& t,
+                      const std::string& title) {
+  std::string s = fmt::format("{} of '{}' at mu = {}{}\n\n", title, case_name, mu,
                               t.converged ? "" : fmt::format(" ({})", kNotAResult));
   s += fmt::format("  collective  theta0   {} deg\n", Cell(t.theta0 * kRadToDeg, 10, 4));
   s += fmt::format("  cyclic      theta1c  {} deg\n", Cell(t.theta1c * kRadToDeg, 10, 4));
@@ -72,13 +74,65 @@ nlohmann::json ExponentsJson(const std::vector<IdentifiedMode>& modes) {
   return a;
 }
 
+const char* TrimTypeName(TrimType t) {
+  switch (t) {
+    case TrimType::kCoupled: return "coupled";
+    case TrimType::kWindTunnel: return "wind-tunnel";
+    case TrimType::kFixed: return "fixed";
+    case TrimType::kPropulsive: break;
+  }
+  return "propulsive";
+}
+
+nlohmann::json CoefficientsJson(const HubLoadCoefficients& h) {
+  return {{"CT", h.CT}, {"CH", h.CH}, {"CY", h.CY}, {"CMx", h.CMx}, {"CMy", h.CMy}};
+}
+
 }  // namespace
+
+nlohmann::json HubLoadsJson(const RotorHubLoads& h) {
+  if (!h.available) return {{"available", false}, {"note", h.note}};
+  nlohmann::json j = CoefficientsJson(h.mean);
+  j["available"] = true;
+  j["blades"] = h.blades;
+  nlohmann::json v = CoefficientsJson(h.vibratory);
+  v["per_rev"] = h.blades;
+  j["vibratory"] = v;
+  return j;
+}
+
+std::string HubLoadsTable(const AnalysisResult& r) {
+  const RotorHubLoads& h = r.hub_loads;
+  if (!h.available) return fmt::format("\nHub loads: not available ({})\n", h.note);
+  std::string s = fmt::format(
+      "\nHub loads of the analysed blade, from its periodic response, {} blades\n"
+      "(C_T, C_H, C_Y by rho pi R^2 (Omega R)^2, moments by rho pi R^3 (Omega R)^2; C_H aft,\n"
+      "C_Y advancing side, C_My nose up, C_Mx advancing side down)\n",
+      h.blades);
+  s += fmt::format("  {:<6} {:>13} {:>13} {:>15}\n", "", "mean", "trim model",
+                   fmt::format("{}/rev ampl.", h.blades));
+  auto row = [&](const char* name, double mean, double trim, bool has_trim, double vib) {
+    s += fmt::format("  {:<6} {:>13.6e} {:>13} {:>15.6e}\n", name, mean,
+                     has_trim ? fmt::format("{:.6e}", trim) : std::string("-"), vib);
+  };
+  const bool t = r.trim.converged;
+  row("C_T", h.mean.CT, r.trim.hub.thrust, t, h.vibratory.CT);
+  row("C_H", h.mean.CH, r.trim.hub.h_force, t, h.vibratory.CH);
+  row("C_Y", h.mean.CY, 0.0, false, h.vibratory.CY);
+  row("C_Mx", h.mean.CMx, r.trim.hub.roll_moment, t, h.vibratory.CMx);
+  row("C_My", h.mean.CMy, r.trim.hub.pitch_moment, t, h.vibratory.CMy);
+  return s;
+}
 
 nlohmann::json AnalysisJson(const std::string& case_name, const AnalysisResult& r) {
   nlohmann::json j;
   j["case"] = case_name;
   j["mu"] = r.mu;
   j["trim"] = TrimJson(r.mu, r.trim);
+  j["trim"]["type"] = TrimTypeName(r.trim_type);
+  j["trim"]["hub_loads"] = HubLoadsJson(r.hub_loads);
+  if (!r.rigid_trim.residual_history.empty())
+    j["trim"]["rigid_trim"] = TrimJson(r.mu, r.rigid_trim);
   j["response"] = {{"converged", r.response.converged},
                    {"iterations", r.response.iterations()},
                    {"message", r.response.message},
@@ -113,7 +167,30 @@ nlohmann::json AnalysisJson(const std::string& case_name, const AnalysisResult& 
 }
 
 std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r) {
-  std::string s = TrimTable(case_name, r.mu, r.trim);
+  std::string s;
+  if (r.trim_type != TrimType::kPropulsive) {
+    s += fmt::format("Trim type '{}': {}\n", TrimTypeName(r.trim_type),
+                     r.trim_type == TrimType::kCoupled
+                         ? "the propulsive trim with the analysed blade's own mean hub loads"
+                     : r.trim_type == TrimType::kWindTunnel
+                         ? "given shaft angle; thrust and zero 1/rev flapping of the analysed blade"
+                         : "the given controls; inflow given or from momentum theory");
+  }
+  if (!r.rigid_trim.residual_history.empty()) {
+    s += fmt::format("started from the rigid-blade trim (theta0 {:.4f}, theta1c {:.4f}, theta1s {:.4f}, "
+                     "alpha_R {:.4f} deg, lambda {:.6f})\n",
+                     r.rigid_trim.theta0 * kRadToDeg, r.rigid_trim.theta1c * kRadToDeg,
+                     r.rigid_trim.theta1s * kRadToDeg, r.rigid_trim.alpha_R * kRadToDeg,
+                     r.rigid_trim.lambda);
+  }
+  if (r.trim_type != TrimType::kPropulsive) {
+    s += "  Newton iterate  max |residual|\n";
+    for (size_t i = 0; i < r.trim.residual_history.size(); ++i)
+      s += fmt::format("  {:>14} {:>15.3e}\n", i, r.trim.residual_history[i]);
+    s += "\n";
+  }
+  s += TrimTable(case_name, r.mu, r.trim,
+                 r.trim_type == TrimType::kFixed ? "Fixed controls" : "Trim");
   if (!r.trim.converged) return s;
   s += fmt::format("\nPeriodic response: {} in {} quasilinearization iterations\n",
                    r.response.converged ? "converged" : "NOT CONVERGED",
@@ -157,6 +234,7 @@ std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r)
   if (std::isfinite(r.trace.sum_exponents))
     s += fmt::format("  trace check: sum of the exponents {:.6f}, mean of tr B {:.6f}\n",
                      r.trace.sum_exponents, r.trace.mean_trace);
+  s += HubLoadsTable(r);
   return s;
 }
 

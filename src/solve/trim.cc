@@ -210,8 +210,9 @@ TrimVector PropulsiveTrimEquations::Residual(const TrimVector& x) const {
 }
 
 TrimResult TrimPropulsive(const PropulsiveTrimTarget& target, const HubLoadsFunction& hub_loads,
-                          const TrimVector& initial, const TrimOptions& options) {
-  const PropulsiveTrimEquations equations(target, hub_loads);
+                          const TrimVector& initial, const TrimOptions& options,
+                          double fd_step) {
+  const PropulsiveTrimEquations equations(target, hub_loads, fd_step);
   TrimResult result = SolveTrim(equations, initial, options);
   FillLoads(hub_loads(result.x()), &result);
   return result;
@@ -306,9 +307,11 @@ TrimVector RigidBladeInitialGuess(const RigidBladeRotor& rotor, double mu) {
   return x;
 }
 
-TrimResult TrimRigidBlade(const RigidBladeRotor& rotor, double mu, const TrimOptions& options) {
+TrimResult TrimRigidBlade(const RigidBladeRotor& rotor, double mu, const TrimOptions& options,
+                          const TrimVector* initial) {
   const RigidBladeTrimEquations equations(rotor, mu);
-  TrimResult result = SolveTrim(equations, RigidBladeInitialGuess(rotor, mu), options);
+  TrimResult result =
+      SolveTrim(equations, initial ? *initial : RigidBladeInitialGuess(rotor, mu), options);
   RigidBladeFlapping f;
   const HubLoads hub = RigidBladeHubLoads(rotor, mu, result.x(), &f);
   FillLoads(hub, &result);

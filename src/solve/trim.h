@@ -141,8 +141,11 @@ class PropulsiveTrimEquations : public TrimEquations {
 
 // Trims with the hub loads of `hub_loads` (Jacobian by central differences), starting
 // from `initial` (e.g. the rigid-blade trim). Throws InputError for an invalid target.
+// fd_step: the central-difference step of the Jacobian (larger than the default for hub
+// loads that carry the error of an iterative solution).
 TrimResult TrimPropulsive(const PropulsiveTrimTarget& target, const HubLoadsFunction& hub_loads,
-                          const TrimVector& initial, const TrimOptions& options);
+                          const TrimVector& initial, const TrimOptions& options,
+                          double fd_step = 1e-6);
 
 // --- Rigid blade ----------------------------------------------------------------------
 
@@ -216,7 +219,8 @@ TrimVector RigidBladeInitialGuess(const RigidBladeRotor& rotor, double mu);
 
 // The rigid-blade propulsive trim at advance ratio mu in [0, 1]. Throws InputError for
 // invalid input; non-convergence is reported in the result.
+// `initial`, if given, replaces RigidBladeInitialGuess (e.g. the case's [controls]).
 TrimResult TrimRigidBlade(const RigidBladeRotor& rotor, double mu,
-                          const TrimOptions& options = {});
+                          const TrimOptions& options = {}, const TrimVector* initial = nullptr);
 
 }  // namespace rotoraero

@@ -45,13 +45,15 @@ constexpr int kSlowDofs = 1200;
 CaseCheck ModelCheck(CaseUse use, std::optional<Structure>* structure, std::string* warning) {
   return [use, structure, warning](const Case& c) {
     const bool rigid = c.model.type == ModelType::kRigidFlap;
-    if (use != CaseUse::kModes) {
+    // Fixed controls need neither air nor a trimmable flap spring (docs/theory.md (A26)).
+    const bool fixed = use == CaseUse::kAnalysis && c.trim.type == TrimType::kFixed;
+    if (use != CaseUse::kModes && !fixed) {
       const char* key = rigid ? "model.lock_number" : "rotor.lock_number";
       const double gamma = rigid ? c.model.lock_number : c.rotor.lock_number;
       if (!(gamma > 0))
         throw InputError("", key,
-                         "0 means no air: the modes command works without air, but trim and "
-                         "analyze need a Lock number > 0 (fixed-control analyses are not available yet)");
+                         "0 means no air: the modes command works without air, trim and "
+                         "analyze need a Lock number > 0 except analyze with trim.type = \"fixed\"");
       if (rigid && c.model.flap_frequency < 1.0)
         throw InputError("", "model.flap_frequency",
                          fmt::format("the rigid-flap trim needs a flap frequency >= 1 per rev "
@@ -102,6 +104,14 @@ std::string SizeWarning(const Case& c, const Structure& s) {
     return fmt::format("{} elements, {} degrees of freedom{}: this may take minutes", elements,
                        dofs, nodal ? " in nodal coordinates" : "");
   return "";
+}
+
+void CheckAnalysisMu(const Case& c, double mu, const std::string& option) {
+  const double hi = c.trim.type == TrimType::kFixed ? 3.0 : 1.0;
+  if (!(mu >= 0.0 && mu <= hi))
+    throw InputError(fmt::format("{} {}: must be in [0, {}] (up to 3 with trim.type = "
+                                 "\"fixed\": no trim exists beyond 1)",
+                                 option, mu, hi));
 }
 
 }  // namespace rotoraero

@@ -26,6 +26,11 @@ CaseCheck ModelCheck(CaseUse use, std::optional<Structure>* structure = nullptr,
 // ModelCheck for a command that needs the elastic-blade model (modes, trim).
 CaseCheck ElasticModelCheck(CaseUse use, std::optional<Structure>* structure = nullptr);
 
+// The advance ratio `mu` of an analysis, given as `option` (e.g. "--mu"), within its
+// range for the case's trim type: [0, 1], or [0, 3] with trim.type = "fixed" (no trim
+// exists beyond 1). Throws InputError.
+void CheckAnalysisMu(const Case& c, double mu, const std::string& option);
+
 // A warning for a model whose analysis takes minutes ("" if none): too many elements in
 // nodal coordinates or too many degrees of freedom.
 std::string SizeWarning(const Case& c, const Structure& s);
