@@ -205,6 +205,7 @@ void Put(Writer& w, const std::vector<FloquetExponent>& v) {
     w.Put(e.multiplier);
     w.Put(e.zeta);
     w.Put(e.omega);
+    w.Put(e.trusted);
     w.PutMatrix(e.eigenvector);
   }
 }
@@ -215,8 +216,33 @@ void Get(Reader& r, std::vector<FloquetExponent>* v) {
     r.Get(&e.multiplier);
     r.Get(&e.zeta);
     r.Get(&e.omega);
+    r.Get(&e.trusted);
     r.GetMatrix(&e.eigenvector);
   }
+}
+
+void Put(Writer& w, const HubLoadCoefficients& c) {
+  for (double v : {c.CT, c.CH, c.CY, c.CMx, c.CMy}) w.Put(v);
+}
+
+void Get(Reader& r, HubLoadCoefficients* c) {
+  for (double* v : {&c->CT, &c->CH, &c->CY, &c->CMx, &c->CMy}) r.Get(v);
+}
+
+void Put(Writer& w, const RotorHubLoads& h) {
+  w.Put(h.available);
+  w.Put(h.note);
+  w.Put(h.blades);
+  Put(w, h.mean);
+  Put(w, h.vibratory);
+}
+
+void Get(Reader& r, RotorHubLoads* h) {
+  r.Get(&h->available);
+  r.Get(&h->note);
+  r.Get(&h->blades);
+  Get(r, &h->mean);
+  Get(r, &h->vibratory);
 }
 
 }  // namespace
@@ -228,7 +254,10 @@ std::string SerializeSweepPoint(const SweepPointResult& p) {
   w.Put(p.point.index);
   w.Put(p.seconds);
   w.Put(a.mu);
+  w.Put(static_cast<int>(a.trim_type));
   Put(w, a.trim);
+  Put(w, a.rigid_trim);
+  Put(w, a.hub_loads);
   w.Put<std::uint64_t>(a.modes.size());
   for (const IdentifiedMode& m : a.modes) Put(w, m);
   w.Put(a.trace.sum_exponents);
@@ -272,7 +301,14 @@ void DeserializeSweepPoint(std::string_view bytes, SweepPointResult* p) {
   r.Get(&out.seconds);
   AnalysisResult& a = out.result;
   r.Get(&a.mu);
+  const int trim_type = r.Get<int>();
+  if (trim_type < static_cast<int>(TrimType::kPropulsive) ||
+      trim_type > static_cast<int>(TrimType::kWindTunnel))
+    Reader::Fail();
+  a.trim_type = static_cast<TrimType>(trim_type);
   Get(r, &a.trim);
+  Get(r, &a.rigid_trim);
+  Get(r, &a.hub_loads);
   a.modes.resize(r.Size(1));
   for (IdentifiedMode& m : a.modes) Get(r, &m);
   r.Get(&a.trace.sum_exponents);
