@@ -311,9 +311,10 @@ class Analysis:
 
 def analyze(case: Union[Case, str, os.PathLike], mu: Optional[float] = None) -> Analysis:
     """Trim, periodic response by quasilinearization and Floquet stability at advance
-    ratio `mu` in [0, 1], or [0, 3] with trim.type = "fixed" (default: flight.mu), as `rotoraero analyze`. A
-    solver failure is returned with ok False and failure (the CLI exits 1); bad input
-    raises InputError before any work. The GIL is released while it runs."""
+    ratio `mu` in [0, 1], or [0, 3] with trim.type = "fixed" (default: the case's
+    flight.mu), as `rotoraero analyze`. A solver failure is returned with ok False and
+    failure (the CLI exits 1); bad input raises InputError before any work. The GIL is
+    released while it runs."""
     a, warning = _core.analyze(_as_case(case)._core, None if mu is None else float(mu))
     _warn(warning)
     return Analysis(a)

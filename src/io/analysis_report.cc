@@ -57,7 +57,15 @@ std::string TrimTable(const std::string& case_name, double mu, const TrimResult&
 
 namespace {
 
-nlohmann::json ExponentsJson(const std::vector<IdentifiedMode>& modes) {
+// Whether the exponent of `m` is above the round-off floor of the transition matrix
+// (FloquetExponent::trusted, docs/solvers.md).
+bool Trusted(const IdentifiedMode& m, const std::vector<FloquetExponent>& exponents) {
+  return m.exponent < 0 || m.exponent >= static_cast<int>(exponents.size()) ||
+         exponents[m.exponent].trusted;
+}
+
+nlohmann::json ExponentsJson(const std::vector<IdentifiedMode>& modes,
+                             const std::vector<FloquetExponent>& exponents) {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& m : modes) {
     nlohmann::json e = {{"mode", m.label},
@@ -65,7 +73,8 @@ nlohmann::json ExponentsJson(const std::vector<IdentifiedMode>& modes) {
                         {"imag", m.omega},
                         {"branch_confidence", m.branch_confidence},
                         {"participation", m.participation},
-                        {"ambiguous", m.ambiguous}};
+                        {"ambiguous", m.ambiguous},
+                        {"trusted", Trusted(m, exponents)}};
     // A pair locked at j/2 per rev: one mode, two real multipliers (`real` the larger).
     if (m.locked) e["reals"] = {m.zeta, m.locked_zeta};
     if (!m.note.empty()) e["note"] = m.note;
@@ -143,7 +152,7 @@ nlohmann::json AnalysisJson(const std::string& case_name, const AnalysisResult& 
   for (const auto& m : r.modes) stable = stable && m.zeta < 0.0;
   auto number = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
   j["stability"] = {{"stable", stable},
-                    {"exponents", ExponentsJson(r.modes)},
+                    {"exponents", ExponentsJson(r.modes, r.response.floquet.exponents)},
                     {"trace_check", {{"sum_exponents", number(r.trace.sum_exponents)},
                                      {"mean_trace", number(r.trace.mean_trace)}}}};
   nlohmann::json h = nlohmann::json::array();
@@ -225,7 +234,10 @@ std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r)
     s += line(fmt::format("  {:<10} {} {} {:>7.2f}  {:<9} {}", m.label.empty() ? "?" : m.label,
                           Cell(m.zeta, 12, 5), Cell(m.omega, 12, 5), m.branch_confidence,
                           verdict(m.zeta),
-                          m.ambiguous ? "(ambiguous: " + m.note + ")" : m.note));
+                          (Trusted(m, r.response.floquet.exponents)
+                               ? ""
+                               : "(not trusted: below the round-off of Phi(2 pi)) ") +
+                              (m.ambiguous ? "(ambiguous: " + m.note + ")" : m.note)));
     if (m.locked)
       s += fmt::format("  {:<10} {} {} {:>7}  {:<9} second real multiplier\n", "",
                        Cell(m.locked_zeta, 12, 5), Cell(m.omega, 12, 5), "",

@@ -70,5 +70,28 @@ TEST(FailedReportTest, AConvergedResultKeepsItsFixedFormat) {
   EXPECT_THAT(s, Not(HasSubstr("NOT A RESULT")));
 }
 
+// An exponent below the round-off floor of Phi(2 pi) (FloquetExponent::trusted) is
+// marked in the JSON and the table; the others are not.
+TEST(FailedReportTest, AnExponentBelowRoundOffIsMarkedNotTrusted) {
+  AnalysisResult r = Diverged();
+  r.response.converged = true;
+  r.modes[0].zeta = -0.01;
+  r.modes[0].exponent = 0;
+  IdentifiedMode damped = r.modes[0];
+  damped.label = "torsion9";
+  damped.zeta = -9.0;
+  damped.exponent = 1;
+  r.modes.push_back(damped);
+  r.response.floquet.exponents.resize(2);
+  r.response.floquet.exponents[1].trusted = false;
+  const nlohmann::json e = AnalysisJson("x", r)["stability"]["exponents"];
+  EXPECT_TRUE(e[0]["trusted"].get<bool>());
+  EXPECT_FALSE(e[1]["trusted"].get<bool>());
+  const std::string s = AnalysisTable("x", r);
+  EXPECT_THAT(s, HasSubstr("not trusted"));
+  EXPECT_EQ(s.find("not trusted"), s.rfind("not trusted"));
+  EXPECT_GT(s.find("not trusted"), s.find("torsion9"));
+}
+
 }  // namespace
 }  // namespace rotoraero
