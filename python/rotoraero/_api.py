@@ -182,8 +182,9 @@ class Trim:
     theta0, theta1c, theta1s: collective and cyclic pitch, rad (and *_deg); alpha_R:
     hub-plane angle of attack, rad, nose up (alpha_deg); inflow: lambda, positive down;
     residuals: (5,) the trim equations at the result; residual_history: max |R| per
-    Newton iterate; hub_loads: C_T, C_H, C_My, C_Mx; beta0, beta1c, beta1s: the
-    rigid-blade flapping of the trim, rad."""
+    Newton iterate; hub_loads: C_T, C_H, C_My, C_Mx of the trim's model (of an
+    analysis: Analysis.hub_loads are the analysed blade's own); beta0, beta1c, beta1s:
+    the rigid-blade flapping of the trim, rad."""
 
     def __init__(self, core: _core.TrimResult, doc: dict[str, Any]):
         self._doc = doc
@@ -263,6 +264,26 @@ class Analysis:
     @property
     def trim(self) -> Trim:
         return Trim(self._core.trim, self.to_dict()["trim"])
+
+    @property
+    def trim_type(self) -> str:
+        """trim.type of the analysis: "propulsive", "coupled", "wind-tunnel" or "fixed"."""
+        return str(self.to_dict()["trim"]["type"])
+
+    @property
+    def hub_loads(self) -> dict[str, Any]:
+        """The analysed blade's own hub loads from its periodic response (the JSON's
+        trim.hub_loads): available, note, blades, the means CT, CH, CY, CMx, CMy (forces
+        by rho pi R^2 (Omega R)^2, moments by rho pi R^3 (Omega R)^2) and vibratory
+        (per_rev = N_b and the N_b/rev amplitudes)."""
+        return self.to_dict()["trim"]["hub_loads"]
+
+    @property
+    def trusted(self) -> np.ndarray:
+        """(n,) bool per labelled mode: False where the exponent lies below the round-off
+        floor of Phi(2 pi) (docs/solvers.md)."""
+        return np.array([e["trusted"] for e in self.to_dict()["stability"]["exponents"]],
+                        dtype=bool)
 
     @property
     def basis_modes(self) -> list[dict[str, Any]]:

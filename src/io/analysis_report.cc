@@ -219,8 +219,9 @@ std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r)
                      r.response.converged ? "" : fmt::format(" ({})", kNotAResult));
   }
   s += fmt::format(
-      "\nFloquet characteristic exponents (per rev; stable if real part < 0; branch: share "
-      "of the\ndominant harmonic of the periodic eigenvector, 1 with constant coefficients){}\n",
+      "\nFloquet characteristic exponents (per rev; stable if real part < 0, neutral within "
+      "1e-6;\nbranch: share of the dominant harmonic of the periodic eigenvector, 1 with "
+      "constant coefficients){}\n",
       r.response.converged ? "" : fmt::format(" ({})", kNotAResult));
   s += fmt::format("  {:<10} {:>12} {:>12} {:>7}\n", "mode", "real", "imag", "branch");
   auto line = [](std::string l) {
@@ -228,7 +229,11 @@ std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r)
     return l + "\n";
   };
   auto verdict = [&](double zeta) {
-    return !r.response.converged ? "-" : zeta < 0 ? "stable" : "UNSTABLE";
+    // Within the exponents' accuracy of 0 (a blade in vacuum, an undamped mode), the
+    // sign is round-off: neither stable nor unstable.
+    if (!r.response.converged) return "-";
+    if (std::abs(zeta) <= FloquetExponent::kTrustedZetaError) return "neutral";
+    return zeta < 0 ? "stable" : "UNSTABLE";
   };
   for (const auto& m : r.modes) {
     s += line(fmt::format("  {:<10} {} {} {:>7.2f}  {:<9} {}", m.label.empty() ? "?" : m.label,

@@ -1,5 +1,6 @@
 #include "solve/hub_loads.h"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 
@@ -35,6 +36,10 @@ V3 InertialRate(const std::array<Jet<double>, 3>& j) {
 HubLoadCoefficients Coefficients(const V3& f, const V3& m) {
   return {.CT = f[2], .CH = f[0], .CY = f[1], .CMx = -m[0], .CMy = m[1]};
 }
+
+// At least 4 N_b samples, so the N_b/rev harmonic is resolved (Eq. (H4) needs
+// M >= 2 N_b + 1) whatever the number of blades.
+int SampleCount(int requested, int blades) { return std::max(requested, 4 * blades); }
 
 }  // namespace
 
@@ -96,6 +101,7 @@ RotorHubLoads ElasticBladeHubLoads(const BladeSystem& system,
   }
   const int n = system.num_coordinates();
   const Mesh& mesh = op.mesh();
+  samples = SampleCount(samples, blades);
   std::vector<BladeLoadSample> s(samples);
   std::vector<std::array<Jet<double>, kNumFields>> jets;
   for (int k = 0; k < samples; ++k) {
@@ -154,6 +160,7 @@ RotorHubLoads RigidFlapHubLoads(const RigidFlap& system, const RotorProperties& 
   const double delta = rotor.drag_coefficient / a;
   const double p2 = pr.flap_frequency * pr.flap_frequency;
   const GaussRule rule = GaussLegendre(4);  // exact: the integrands are cubic in r
+  samples = SampleCount(samples, rotor.blades);
   std::vector<BladeLoadSample> s(samples);
   for (int k = 0; k < samples; ++k) {
     const double psi = 2.0 * kPi * k / samples;

@@ -56,7 +56,8 @@ RotorHubLoads RotorLoadsFromSamples(const std::vector<BladeLoadSample>& samples,
 // The elastic blade (Eqs. (H6)-(H7)): aerodynamic section loads from the blade operator's
 // own section model at the deformed kinematics (BladeOperator::SectionStates); momentum
 // of the section's mass distribution (centre of mass at e_g along the chord, second
-// moments km1^2, km2^2, as the inertia of the virtual work). `samples` azimuths.
+// moments km1^2, km2^2, as the inertia of the virtual work). `samples` azimuths (at
+// least 4 N_b are taken).
 RotorHubLoads ElasticBladeHubLoads(const BladeSystem& system,
                                    const QuasilinearizationReport& response, int blades,
                                    int samples = 128);
@@ -64,7 +65,7 @@ RotorHubLoads ElasticBladeHubLoads(const BladeSystem& system,
 // The rigid flapping blade of model/rigid_flap.h (Eq. (H8)): the strip-theory section
 // loads of its flap equation (lift slope and solidity of `rotor`, profile drag C_d0),
 // hub moment = flap-spring moment (p^2 - 1) I_b Omega^2 beta, inertia of a uniform blade
-// (first mass moment 3 I_b / (2 R)).
+// (first mass moment 3 I_b / (2 R)). `samples` azimuths (at least 4 N_b are taken).
 RotorHubLoads RigidFlapHubLoads(const RigidFlap& system, const RotorProperties& rotor,
                                 const QuasilinearizationReport& response, int samples = 128);
 

@@ -59,7 +59,19 @@ CaseCheck ModelCheck(CaseUse use, std::optional<Structure>* structure, std::stri
                          fmt::format("the rigid-flap trim needs a flap frequency >= 1 per rev "
                                      "(a blade with a flap spring), got {}",
                                      c.model.flap_frequency));
+      if (rigid && use == CaseUse::kAnalysis && c.trim.type == TrimType::kCoupled &&
+          !(c.model.flap_frequency > 1.0))
+        throw InputError("", "model.flap_frequency",
+                         fmt::format("trim.type = \"coupled\" trims hub moments and needs a flap "
+                                     "spring: must be > 1 per rev, got {}",
+                                     c.model.flap_frequency));
     }
+    // The trim command is the rigid-blade propulsive trim; the trims of the analysed
+    // blade exist only as part of an analysis (their residuals are its hub loads).
+    if (use == CaseUse::kTrim && c.trim.type != TrimType::kPropulsive)
+      throw InputError("", "trim.type",
+                       "the trim command runs the rigid-blade propulsive trim only; the "
+                       "\"coupled\", \"wind-tunnel\" and \"fixed\" trims are run by analyze");
     if (rigid) return;
     Structure s = BuildStructure(c);
     if (use != CaseUse::kModes && c.solution.integrator == Integrator::kRk4) {

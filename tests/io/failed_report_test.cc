@@ -93,5 +93,19 @@ TEST(FailedReportTest, AnExponentBelowRoundOffIsMarkedNotTrusted) {
   EXPECT_GT(s.find("not trusted"), s.find("torsion9"));
 }
 
+// A real part within the exponents' accuracy of 0 (the vacuum blade) is neutral: its
+// sign is round-off and no verdict of stable or unstable is printed.
+TEST(FailedReportTest, ARealPartWithinTheAccuracyOfZeroIsNeutral) {
+  AnalysisResult r = Diverged();
+  r.trim.converged = true;
+  r.response.converged = true;
+  r.modes[0].zeta = 1.5e-15;
+  const std::string s = AnalysisTable("x", r);
+  EXPECT_THAT(s, HasSubstr("neutral"));
+  EXPECT_THAT(s, Not(HasSubstr("UNSTABLE")));
+  r.modes[0].zeta = 2e-6;
+  EXPECT_THAT(AnalysisTable("x", r), HasSubstr("UNSTABLE"));
+}
+
 }  // namespace
 }  // namespace rotoraero

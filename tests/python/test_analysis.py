@@ -61,6 +61,26 @@ def test_rigid_flap_analysis_equals_the_clis_json_and_numpy_floquet(rigid):
     assert a.psi_deg[0] == 0.0 and a.psi_deg[-1] == 360.0
 
 
+def test_the_analysed_blades_own_hub_loads_and_trusted_flags(rigid):
+    a = rotoraero.analyze(rigid, mu=0.3)
+    h = a.hub_loads
+    assert a.trim_type == "propulsive"
+    assert h["available"] and h["blades"] == 4 and h["vibratory"]["per_rev"] == 4
+    # The CLI's numbers (their physics: tests/solve/analysis_hub_loads_test.cc).
+    cli = cli_json("analyze", rigid, "--mu", 0.3)["trim"]["hub_loads"]
+    assert {k: h[k] for k in ("CT", "CH", "CY", "CMx", "CMy")} == \
+        {k: cli[k] for k in ("CT", "CH", "CY", "CMx", "CMy")}
+    assert a.trusted.dtype == bool and a.trusted.shape == a.exponents.shape
+    assert a.trusted.all()
+
+
+def test_the_trim_command_refuses_the_trims_of_an_analysis(stiff):
+    c = rotoraero.load_case(stiff, {"trim.type": "coupled", "solution.modes": 6})
+    with pytest.raises(rotoraero.InputError) as e:
+        rotoraero.trim(c, mu=0.3)
+    assert e.value.key == "trim.type"
+
+
 def test_elastic_analysis_equals_the_clis_json(stiff):
     c = rotoraero.load_case(stiff, SIX)
     a = rotoraero.analyze(c, mu=0.2)

@@ -154,6 +154,18 @@ double CoupledResidual(const Case& c, const AnalysisResult& r) {
 // The rigid flapping blade trimmed with its own hub loads (trim.type = "coupled"): the
 // reported response meets the targets, and the controls are those of the rigid-blade
 // trim with the full blade-element H-force (A23), the same loads to first harmonics.
+// Any number of blades the case accepts gets its N_b/rev harmonic resolved (at least
+// 4 N_b samples), so the hub loads never reach the sampling assertion.
+TEST(HubLoadsTest, ManyBladesAreSampledEnough) {
+  const Case c = LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/rigid-flap.toml",
+                          {"rotor.blades=64"});
+  const AnalysisResult r = AnalyzeRigidFlap(c, 0.3);
+  ASSERT_TRUE(r.ok()) << r.failure;
+  ASSERT_TRUE(r.hub_loads.available) << r.hub_loads.note;
+  EXPECT_EQ(r.hub_loads.blades, 64);
+  EXPECT_TRUE(std::isfinite(r.hub_loads.vibratory.CT));
+}
+
 TEST(CoupledTrimTest, RigidFlapMeetsTheTargetsWithItsOwnLoads) {
   const Case c = LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/rigid-flap.toml",
                           {"trim.type=coupled"});
