@@ -356,8 +356,12 @@ void RegisterPaper(CLI::App& app) {
     };
     PaperSummary s = RunPaper(opt);
     progress.Finish();
-    std::cout << fmt::format("Celi & Friedmann (1988): {} analyses on {} threads in {}, {} failed\n",
-                             s.analyses, s.jobs, FormatDuration(s.seconds), s.failed);
+    std::cout << fmt::format("Celi & Friedmann (1988): {} analyses on {} threads in {}, {} failed{}\n",
+                             s.analyses, s.jobs, FormatDuration(s.seconds), s.failed,
+                             s.trim_failed ? fmt::format(" ({} coupled-trim points without a "
+                                                         "trim, see the report)",
+                                                         s.trim_failed)
+                                           : "");
     std::cout << fmt::format("  {:<13} {:<18} {:<18} {}\n", "item", "paper's basis",
                              "converged basis", "the paper");
     for (const auto& v : s.verdicts) {

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "blade/case_file.h"
+#include "core/constants.h"
 #include "core/error.h"
 #include "io/plot.h"
 #include "io/table_writer.h"
@@ -45,6 +46,11 @@ const std::vector<double>& FigureMu() {
 }
 const std::vector<double> kProcedureMu = {0.0, 0.2, 0.3, 0.4, 0.5};
 const std::vector<double> kOffsets = {-0.05, 0.0, 0.05};
+// Figs. 4 and 8 again under the coupled trim (docs/theory.md): a coupled point costs
+// several rigid ones, so a coarse advance-ratio grid and the paper's basis only.
+const std::vector<double> kCoupledMu = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5};
+const char* const kCoupledTrim = "trim.type=coupled";
+const char* const kCoupledSuffix = "-coupled";
 const std::vector<double> kTolerances = {1e-3, 1e-4, 1e-5, 1e-6, 1e-8, 1e-10};
 constexpr int kToleranceStudyIterations = 10;
 
@@ -80,6 +86,7 @@ struct Run {
   std::vector<std::string> sets;  // fixed overrides
   bool tolerance_study = false;
   bool converged_basis = false;  // the default basis instead of the paper's six modes
+  bool coupled_trim = false;     // trim.type = "coupled" instead of the paper's rigid trim
   SweepResult result;
   bool done = false;
 
@@ -151,15 +158,16 @@ struct Figure {
   std::string mode;   // exponent figure: the mode; empty: tip torsion
   double tip_mu = 0;  // tip torsion figure
   std::string caption;
+  bool coupled_trim = false;  // also computed under the coupled trim (run + kCoupledSuffix)
 };
 
 const std::vector<Figure>& Figures() {
   static const std::vector<Figure> f = {
-      {4, "stiff-x_I", "lag1", 0, "Stiff in-plane configuration stability; first lag mode; real part of characteristic exponent vs μ"},
+      {4, "stiff-x_I", "lag1", 0, "Stiff in-plane configuration stability; first lag mode; real part of characteristic exponent vs μ", true},
       {5, "stiff-x_I", "", 0.3, "Stiff in-plane blade configuration; torsional response of the blade tip; μ = 0.3"},
       {6, "stiff-x_A", "lag1", 0, "Stiff in-plane configuration stability; first lag mode; real part of characteristic exponent vs μ"},
       {7, "stiff-x_A", "", 0.3, "Stiff in-plane blade configuration; torsional response of the blade tip; μ = 0.3"},
-      {8, "soft-x_I", "torsion1", 0, "Soft in-plane configuration stability; first torsion mode; real part of characteristic exponent vs μ"},
+      {8, "soft-x_I", "torsion1", 0, "Soft in-plane configuration stability; first torsion mode; real part of characteristic exponent vs μ", true},
       {9, "soft-x_I", "", 0.4, "Soft in-plane blade configuration; torsional response of the blade tip; μ = 0.4"},
       {10, "soft-x_A", "torsion1", 0, "Soft in-plane configuration stability; first torsion mode; real part of characteristic exponent vs μ"},
       {11, "soft-x_A", "flap1", 0, "Soft in-plane configuration stability; first flap mode; real part of characteristic exponent vs μ"},
@@ -209,7 +217,9 @@ std::vector<std::string> Needs(const std::string& item) {
   for (const Figure& f : Figures())
     if (item == fmt::format("fig{}", f.number)) {
       const std::string base = BladeName(f.run) + "-baseline", off = f.run + "-offsets";
-      return {base, off, base + kConverged, off + kConverged};
+      std::vector<std::string> ids = {base, off, base + kConverged, off + kConverged};
+      if (f.coupled_trim) ids.push_back(f.run + kCoupledSuffix);
+      return ids;
     }
   return {};
 }
@@ -231,6 +241,17 @@ std::map<std::string, Run> AllRuns() {
     c.id += kConverged;
     c.converged_basis = true;
     runs[c.id] = c;
+  }
+  for (const Figure& f : Figures()) {
+    if (!f.coupled_trim) continue;
+    Run r;
+    r.id = f.run + kCoupledSuffix;
+    r.blade = BladeName(f.run) == "stiff" ? BladeKind::kStiff : BladeKind::kSoft;
+    r.spec.mu = kCoupledMu;
+    r.spec.vary = {{FamilyKey(f.run), kOffsets}};
+    r.sets = {kCoupledTrim};
+    r.coupled_trim = true;
+    runs[r.id] = r;
   }
   Run v;
   v.id = "validation";
@@ -549,6 +570,115 @@ void AddFindings(Report& rep, const std::map<std::string, Run>& runs, const Figu
     rep.Add(fmt::format("Fig. {}", f.number), a[i], r.BasisName(), i < b.size() ? &b[i] : nullptr,
             c.BasisName());
   rep.md_ += "\n";
+}
+
+// The family run `r` kept at the advance ratios `mu` only.
+Run AtMu(const Run& r, const std::vector<double>& mu) {
+  Run c = r;
+  c.result.points.clear();
+  for (const SweepPointResult& p : r.result.points)
+    if (std::any_of(mu.begin(), mu.end(), [&](double m) { return Same(m, p.result.mu); }))
+      c.result.points.push_back(p);
+  return c;
+}
+
+// Figure `f` (4 or 8) beside its run under the coupled trim: a CSV with the plotted
+// exponent under both trims (nan: no value, coupled_ok = 0: the coupled trim failed),
+// its plot, and the figure's findings tested on both trims on the coupled runs' grid.
+void CoupledTrimFigure(Report& rep, const std::map<std::string, Run>& runs, const Figure& f) {
+  const Run& c = runs.at(f.run + kCoupledSuffix);
+  if (!c.done) return;
+  const Run rigid = AtMu(runs.at(f.run), kCoupledMu);
+  const std::string name = fmt::format("fig{:02d}-coupled", f.number);
+  const std::string key = c.key();
+  CsvTable t({"mu", key, "mode", "rigid", "coupled", "coupled_ok", "rigid_theta0_deg",
+              "coupled_theta0_deg"});
+  std::vector<double> a, b;
+  std::vector<std::pair<double, double>> where;  // (x, mu) of a and b
+  std::string failures;
+  int failed = 0;
+  for (double x : kOffsets)
+    for (double mu : kCoupledMu) {
+      const SweepPointResult* pr = rigid.At(x, mu);
+      const SweepPointResult* pc = c.At(x, mu);
+      const bool ok = pc && pc->result.ok();
+      const double za = rigid.Zeta(x, mu, f.mode), zb = c.Zeta(x, mu, f.mode);
+      auto theta0 = [](const SweepPointResult* p) {
+        return p && p->result.ok() ? p->result.trim.theta0 * kRadToDeg : kNan;
+      };
+      t.AddRow({mu, FormatOverrideValue(x), f.mode, za, zb, std::int64_t{ok ? 1 : 0}, theta0(pr), theta0(pc)});
+      a.push_back(za);
+      b.push_back(zb);
+      where.push_back({x, mu});
+      if (!ok) {
+        ++failed;
+        failures += fmt::format("{}, μ = {}: {}; ", OffsetTitle(c, x), FormatDouble(mu),
+                                pc ? pc->result.failure : "not run");
+      }
+    }
+  rep.Csv(name + ".csv", t);
+  PlotSpec ps{.title = fmt::format("Fig. {}: {}, {}, rigid and coupled trim", f.number,
+                                   c.blade == BladeKind::kStiff ? "stiff in-plane" : "soft in-plane",
+                                   f.mode),
+              .x = "mu", .x_axis = {"advance ratio μ", ""},
+              .y_axis = {"real part of the exponent ζ (" + f.mode + ")", "1/rev"},
+              .zero_line = true, .shade_unstable = true};
+  for (const char* trim : {"rigid", "coupled"})
+    for (double v : kOffsets)
+      ps.series.push_back({trim, {{key, FormatOverrideValue(v)}},
+                           fmt::format("{}, {} trim", OffsetTitle(c, v), trim),
+                           trim[0] == 'r' ? SeriesStyle::kLinesPoints : SeriesStyle::kDashed});
+  rep.Plot(name + ".csv", ps, name);
+  rep.md_ += fmt::format(
+      "**Fig. {} under the coupled trim** (`trim.type = \"coupled\"`, docs/theory.md; {}, μ = "
+      "{}, a coarser grid than the figure's because a coupled point costs several rigid ones; "
+      "data: `{}.csv`, `coupled_ok` = 0 and `coupled` = nan where the coupled trim has no "
+      "solution).\n\n",
+      f.number, c.BasisName(),
+      [] {
+        std::string l;
+        for (double m : kCoupledMu) l += (l.empty() ? "" : ", ") + FormatDouble(m);
+        return l;
+      }(),
+      name);
+  rep.Image(name, fmt::format("Fig. {}, rigid and coupled trim", f.number));
+  rep.md_ += fmt::format("{} of {} coupled points have no trim solution{}.\n\n", failed,
+                         a.size(),
+                         failed ? " (missing in the data and the plot, never a value): " +
+                                      failures.substr(0, failures.size() - 2)
+                                : "");
+  // Like for like: the rigid trim also without the points the coupled trim lacks.
+  Run same = rigid;
+  std::erase_if(same.result.points, [&](const SweepPointResult& p) {
+    const SweepPointResult* pc = c.At(p.point.values.at(0).value, p.result.mu);
+    return !pc || !pc->result.ok();
+  });
+  const std::vector<Claim> ra = FigureClaims(rigid, f), rs = FigureClaims(same, f),
+                           rb = FigureClaims(c, f);
+  for (size_t i = 0; i < ra.size() && i < rb.size() && i < rs.size(); ++i) {
+    rep.md_ += fmt::format("- **Paper:** {}\n  **Rigid trim, this grid:** {} **Verdict: {}.**\n",
+                           ra[i].paper, ra[i].ours, ra[i].verdict);
+    if (failed)
+      rep.md_ += fmt::format("  **Rigid trim, the {} points the coupled trim solves:** {} "
+                             "**Verdict: {}.**\n",
+                             a.size() - failed, rs[i].ours, rs[i].verdict);
+    rep.md_ += fmt::format(
+        "  **Coupled trim:** {} **Verdict: {}** (against the rigid trim at the same points, "
+        "the verdict {}{}).\n",
+        rb[i].ours, rb[i].verdict, Survival(rs[i].verdict, rb[i].verdict),
+        failed && rs[i].verdict != ra[i].verdict
+            ? "; the rigid verdict itself depends on the points the coupled trim lacks"
+            : "");
+  }
+  const TrimChange d = CompareTrims(a, b);
+  rep.md_ +=
+      d.at < 0 ? "- **Change between the trims:** no point has both values.\n\n"
+               : fmt::format("- **Change between the trims:** ζ ({}) moves by up to {:.5f} per "
+                             "rev from the rigid to the coupled trim ({}, μ = {}: {} and {}), "
+                             "over the {} points with both values.\n\n",
+                             f.mode, d.largest, OffsetTitle(c, where[d.at].first),
+                             FormatDouble(where[d.at].second), F5(a[d.at]), F5(b[d.at]),
+                             d.compared);
 }
 
 // Table 1 on one run (at the what-if `value` of its varied key, 0 without): our real
@@ -1305,7 +1435,10 @@ PaperSummary RunPaper(const PaperOptions& opt) {
     r.result = RunSweep(load, r.spec, so);
     r.done = true;
     rep.summary_.analyses += static_cast<int>(r.result.points.size());
-    if (!r.tolerance_study) rep.summary_.failed += r.result.failed();
+    // A coupled point without a trim solution is a result of the comparison (reported in
+    // REPORT.md), not a failure of the reproduction.
+    if (r.coupled_trim) rep.summary_.trim_failed += r.result.failed();
+    else if (!r.tolerance_study) rep.summary_.failed += r.result.failed();
   }
   for (const char* family : kFamilies)
     for (const std::string suffix : {"", kConverged}) {
@@ -1341,6 +1474,7 @@ PaperSummary RunPaper(const PaperOptions& opt) {
     if (f.mode.empty()) TipFigure(rep, r, f);
     else ExponentFigure(rep, r, f);
     AddFindings(rep, runs, f);
+    if (f.coupled_trim) CoupledTrimFigure(rep, runs, f);
   }
   WriteConclusions(rep, runs);
   WriteDifferences(rep, runs);

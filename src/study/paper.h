@@ -33,6 +33,9 @@ struct PaperOptions {
 struct PaperSummary {
   int analyses = 0;  // quasilinearization procedures run
   int failed = 0;    // of those (the tolerance study's loose runs excluded)
+  // Coupled-trim points (Figs. 4 and 8) whose trim has no solution: reported in
+  // REPORT.md as missing points, not counted in `failed`.
+  int trim_failed = 0;
   int jobs = 1;
   double seconds = 0.0;
   bool no_gnuplot = false;

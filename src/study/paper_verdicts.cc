@@ -1,6 +1,7 @@
 #include "study/paper_verdicts.h"
 
 #include <cmath>
+#include <limits>
 
 namespace rotoraero {
 
@@ -61,6 +62,25 @@ FamilySums SumByFamily(const std::vector<std::pair<std::string, double>>& label_
     }
   }
   return f;
+}
+
+TrimChange CompareTrims(const std::vector<double>& a, const std::vector<double>& b) {
+  TrimChange c;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (!std::isfinite(a[i])) continue;
+    const double y = i < b.size() ? b[i] : std::numeric_limits<double>::quiet_NaN();
+    if (!std::isfinite(y)) {
+      ++c.missing;
+      continue;
+    }
+    ++c.compared;
+    const double d = std::abs(y - a[i]);
+    if (c.at < 0 || d > c.largest) {
+      c.largest = d;
+      c.at = static_cast<int>(i);
+    }
+  }
+  return c;
 }
 
 }  // namespace rotoraero

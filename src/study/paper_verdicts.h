@@ -3,6 +3,7 @@
 // inputs (tests/study/paper_test.cc) and no verdict is fixed text.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -56,5 +57,17 @@ struct FamilySums {
   int n_flap = 0, n_lag = 0, n_torsion = 0;
 };
 FamilySums SumByFamily(const std::vector<std::pair<std::string, double>>& label_zeta);
+
+// One exponent at the same points under two trims (the paper's rigid trim `a`, the
+// coupled trim `b`; NaN: no value, b NaN where a is finite: a point whose analysis
+// failed). `largest` is the largest |b - a| over the points where both are finite, at
+// index `at` (-1: none); `compared` counts those points, `missing` the points with a
+// value of `a` and none of `b`.
+struct TrimChange {
+  double largest = std::numeric_limits<double>::quiet_NaN();
+  int at = -1;
+  int compared = 0, missing = 0;
+};
+TrimChange CompareTrims(const std::vector<double>& a, const std::vector<double>& b);
 
 }  // namespace rotoraero

@@ -45,13 +45,15 @@ TEST(PaperItemsTest, CountsTheAnalysesEachItemNeeds) {
   // Table 1: the paper's basis, the converged basis, five what-if values.
   EXPECT_EQ(PaperAnalysisCount({"table1"}), 1 + 1 + 5);
   EXPECT_EQ(PaperAnalysisCount({"table1", "fig1"}), 8);
-  // 3 offsets x 11 mu, with the paper's basis and the converged one.
-  EXPECT_EQ(PaperAnalysisCount({"fig4", "fig5"}), 2 * 33);
+  // 3 offsets x 11 mu, with the paper's basis and the converged one; Fig. 4 (and 8) also
+  // 3 offsets x 6 mu under the coupled trim.
+  EXPECT_EQ(PaperAnalysisCount({"fig4", "fig5"}), 2 * 33 + 18);
+  EXPECT_EQ(PaperAnalysisCount({"fig8"}), 2 * 33 + 18);
   EXPECT_EQ(PaperAnalysisCount({"fig10", "fig11", "fig12"}), 2 * 33);
   EXPECT_EQ(PaperAnalysisCount({"fig3"}), 60);  // 2 blades x 6 e_R x 5 mu, paper's basis
-  EXPECT_EQ(PaperAnalysisCount({"fig4", "fig6"}), 2 * (11 + 22 + 22));  // one baseline per blade
+  EXPECT_EQ(PaperAnalysisCount({"fig4", "fig6"}), 2 * (11 + 22 + 22) + 18);  // one baseline per blade
   EXPECT_EQ(PaperAnalysisCount({"fig2"}), 2 * (11 + 22 + 22));  // the paper's basis only
-  EXPECT_EQ(PaperAnalysisCount(ParsePaperItems("")), 8 + 2 * 2 * (11 + 22 + 22) + 60);
+  EXPECT_EQ(PaperAnalysisCount(ParsePaperItems("")), 8 + 2 * 2 * (11 + 22 + 22) + 60 + 2 * 18);
 }
 
 TEST(PaperVerdictTest, ThresholdsOfTheRules) {
@@ -121,6 +123,28 @@ TEST(PaperVerdictTest, SurvivalAndFamilySums) {
   EXPECT_EQ(f.n_flap, 2);
   EXPECT_EQ(f.n_lag, 1);
   EXPECT_EQ(f.n_torsion, 2);
+}
+
+TEST(PaperVerdictTest, ChangeBetweenTrims) {
+  const double nan = std::nan("");
+  // Point 2 moves most (|-0.01 - 0.02| = 0.03); point 3 has no coupled value (failed),
+  // point 4 no rigid value (not compared, not missing).
+  TrimChange c = CompareTrims({-0.10, -0.05, 0.02, 0.01, nan}, {-0.11, -0.04, -0.01, nan, 0.5});
+  EXPECT_NEAR(c.largest, 0.03, 1e-15);
+  EXPECT_EQ(c.at, 2);
+  EXPECT_EQ(c.compared, 3);
+  EXPECT_EQ(c.missing, 1);
+  // A shorter coupled list: the points beyond it are missing.
+  c = CompareTrims({-0.1, -0.2}, {-0.1});
+  EXPECT_EQ(c.largest, 0.0);
+  EXPECT_EQ(c.at, 0);
+  EXPECT_EQ(c.missing, 1);
+  // Nothing to compare.
+  c = CompareTrims({-0.1}, {nan});
+  EXPECT_TRUE(std::isnan(c.largest));
+  EXPECT_EQ(c.at, -1);
+  EXPECT_EQ(c.compared, 0);
+  EXPECT_EQ(c.missing, 1);
 }
 
 TEST(PaperTest, Table1AndFigure1Report) {
