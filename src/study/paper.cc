@@ -632,6 +632,7 @@ void CoupledTrimFigure(Report& rep, const std::map<std::string, Run>& runs, cons
   rep.md_ += fmt::format(
       "**Fig. {} under the coupled trim** (`trim.type = \"coupled\"`, docs/theory.md; {}, μ = "
       "{}, a coarser grid than the figure's because a coupled point costs several rigid ones; "
+      "the propagator method, within 2e-7 of the rigid runs' single pass on the same table; "
       "data: `{}.csv`, `coupled_ok` = 0 and `coupled` = nan where the coupled trim has no "
       "solution).\n\n",
       f.number, c.BasisName(),
@@ -1415,9 +1416,11 @@ PaperSummary RunPaper(const PaperOptions& opt) {
       std::vector<std::string> sets = r.sets;
       if (!r.converged_basis) sets.insert(sets.begin(), kPaperBasis);
       // The paper's way (Adams single pass, Figs. 2-3, the complete procedures) for the
-      // runs with its basis; the converged-basis twins use the default propagator method
-      // (docs/solvers.md).
-      if (!r.converged_basis || r.tolerance_study) sets.insert(sets.begin(), kPaperMethod);
+      // runs with its basis and trim; the converged-basis twins and the coupled-trim runs
+      // (a response per trim evaluation) use the default propagator method, which agrees
+      // with the single pass on the same table within 2e-7 (docs/solvers.md).
+      if ((!r.converged_basis && !r.coupled_trim) || r.tolerance_study)
+        sets.insert(sets.begin(), kPaperMethod);
       sets.insert(sets.end(), overrides.begin(), overrides.end());
       Case c = Baseline(r.blade, sets);
       if (r.tolerance_study) {
