@@ -259,11 +259,7 @@ TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
   TrimResult t;
   if (std::all_of(pinned.begin(), pinned.end(), [](bool p) { return p; })) {
     // Nothing to solve: the controls and the inflow are given.
-    t.theta0 = initial(kTrimTheta0);
-    t.theta1c = initial(kTrimTheta1c);
-    t.theta1s = initial(kTrimTheta1s);
-    t.alpha_R = initial(kTrimAlphaR);
-    t.lambda = initial(kTrimLambda);
+    t.set_x(initial);
     t.converged = true;
     t.residual_history = {0.0};
     t.message = air ? "fixed controls and inflow" : "fixed controls, no air";

@@ -106,6 +106,14 @@ TrimVector TrimResult::x() const {
   return v;
 }
 
+void TrimResult::set_x(const TrimVector& v) {
+  theta0 = v(kTrimTheta0);
+  theta1c = v(kTrimTheta1c);
+  theta1s = v(kTrimTheta1s);
+  alpha_R = v(kTrimAlphaR);
+  lambda = v(kTrimLambda);
+}
+
 void PropulsiveTrimTarget::Validate() const {
   Require(std::isfinite(mu) && mu >= 0.0, "mu", "finite and >= 0", mu);
   Require(std::isfinite(thrust_coefficient) && thrust_coefficient > 0.0, "C_T", "finite and > 0",
@@ -136,11 +144,7 @@ TrimResult SolveTrim(const TrimEquations& equations, const TrimVector& initial,
   TrimVector x = initial;
   TrimVector r = equations.Residual(x);
   auto store = [&result](const TrimVector& xv, const TrimVector& rv) {
-    result.theta0 = xv(kTrimTheta0);
-    result.theta1c = xv(kTrimTheta1c);
-    result.theta1s = xv(kTrimTheta1s);
-    result.alpha_R = xv(kTrimAlphaR);
-    result.lambda = xv(kTrimLambda);
+    result.set_x(xv);
     result.residuals = rv;
   };
   for (int it = 0;; ++it) {

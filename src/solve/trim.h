@@ -115,6 +115,7 @@ struct TrimResult {
   double beta1s = 0.0;
 
   TrimVector x() const;
+  void set_x(const TrimVector& v);  // the unknowns theta0, theta1c, theta1s, alpha_R, lambda
 };
 
 // Damped Newton: x <- x - J^{-1} R, the step halved (up to 30 times) until |R|_2
