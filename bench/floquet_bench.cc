@@ -5,7 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "model/textbook.h"
+#include "problems/textbook.h"
 #include "solve/floquet.h"
 
 namespace rotoraero {

@@ -2,13 +2,14 @@
 # labelled with its concern (ctest -L fem). A test file may set labels with a line
 # "// ctest-labels: slow".
 include(GoogleTest)
+add_subdirectory(problems)
 file(GLOB_RECURSE _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 foreach(_t ${_tests})
   get_filename_component(_name ${_t} NAME_WE)
   get_filename_component(_dir ${_t} DIRECTORY)
   get_filename_component(_concern ${_dir} NAME)
   add_executable(${_name} ${_t})
-  target_link_libraries(${_name} PRIVATE rotoraero::study GTest::gtest_main GTest::gmock)
+  target_link_libraries(${_name} PRIVATE rotoraero::study rotoraero::problems GTest::gtest_main GTest::gmock)
   target_include_directories(${_name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${_name} PRIVATE ROTORAERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              ROTORAERO_BINARY="$<TARGET_FILE:rotoraero>")

@@ -129,7 +129,7 @@ void BladeSystem::Residual(double psi, const Eigen::VectorXd& y, const Eigen::Ve
   if (Rydd) *Rydd = J.rightCols(n_);
 }
 
-void BladeSystem::Evaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+void BladeSystem::DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                            Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
                            Eigen::MatrixXd* dFdqdot) const {
   PhaseScope phase(Phase::kProjection);

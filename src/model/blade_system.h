@@ -16,7 +16,7 @@
 #include "fem/modes.h"
 #include "fem/structure.h"
 #include "model/blade_operator.h"
-#include "solve/periodic_system.h"
+#include "system/periodic_system.h"
 
 namespace rotoraero {
 
@@ -34,9 +34,6 @@ class BladeSystem : public PeriodicSystem {
 
   int size() const override { return 2 * n_; }
   int num_coordinates() const { return n_; }
-  void Evaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
-                Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
-                Eigen::MatrixXd* dFdqdot) const override;
   ModeReference Modes() const override { return modes_; }
 
   // R(y, y', y''; psi) and, if non-null, dR/dy, dR/dy', dR/dy''.
@@ -57,6 +54,15 @@ class BladeSystem : public PeriodicSystem {
   void FieldJets(const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
                  const Eigen::VectorXd& ydd,
                  std::vector<std::array<Jet<T>, kNumFields>>* jets) const;
+
+ protected:
+  void DoEvaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                  Eigen::VectorXd* F) const override {
+    DoEvaluateJacobians(psi, q, qdot, F, nullptr, nullptr);
+  }
+  void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                           Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
+                           Eigen::MatrixXd* dFdqdot) const override;
 
  private:
   void ResidualValue(double psi, const Eigen::VectorXd& y, const Eigen::VectorXd& yd,

@@ -64,7 +64,7 @@ double RigidFlap::Forcing(double psi) const {
           p_.inflow * (4.0 / 3.0 + 2.0 * mu * s));
 }
 
-void RigidFlap::Evaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+void RigidFlap::DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                          Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
                          Eigen::MatrixXd* dFdqdot) const {
   const double c = Damping(psi), k = Stiffness(psi);

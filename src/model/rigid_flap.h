@@ -19,7 +19,7 @@
 #pragma once
 
 #include "blade/case.h"
-#include "solve/periodic_system.h"
+#include "system/periodic_system.h"
 
 namespace rotoraero {
 
@@ -50,8 +50,6 @@ class RigidFlap : public PeriodicSystem {
   explicit RigidFlap(const Case& c, const RigidFlapControls& controls = {});
 
   int size() const override { return 2; }
-  void Evaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
-                Eigen::VectorXd* F, Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot) const override;
   // One mode "flap1" (type "flap") of frequency p.
   ModeReference Modes() const override;
 
@@ -60,6 +58,15 @@ class RigidFlap : public PeriodicSystem {
   double Stiffness(double psi) const;
   double Forcing(double psi) const;
   const RigidFlapParameters& parameters() const { return p_; }
+
+ protected:
+  void DoEvaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                  Eigen::VectorXd* F) const override {
+    DoEvaluateJacobians(psi, q, qdot, F, nullptr, nullptr);
+  }
+  void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                           Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
+                           Eigen::MatrixXd* dFdqdot) const override;
 
  private:
   RigidFlapParameters p_;

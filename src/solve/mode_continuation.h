@@ -23,7 +23,7 @@
 #include "solve/floquet.h"
 #include "solve/mode_identification.h"
 #include "solve/periodic_interpolant.h"
-#include "solve/periodic_system.h"
+#include "system/periodic_system.h"
 
 namespace rotoraero {
 

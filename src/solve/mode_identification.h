@@ -22,7 +22,7 @@
 #include <Eigen/Core>
 
 #include "solve/floquet.h"
-#include "solve/periodic_system.h"
+#include "system/periodic_system.h"
 
 namespace rotoraero {
 

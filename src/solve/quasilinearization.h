@@ -19,7 +19,7 @@
 #include "solve/floquet.h"
 #include "solve/ode.h"
 #include "solve/periodic_interpolant.h"
-#include "solve/periodic_system.h"
+#include "system/periodic_system.h"
 
 namespace rotoraero {
 

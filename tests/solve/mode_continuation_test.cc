@@ -17,7 +17,7 @@
 #include "core/constants.h"
 #include "io/analysis_report.h"
 #include "model/blade_system.h"
-#include "model/textbook.h"
+#include "problems/textbook.h"
 #include "solve/analysis.h"
 #include "solve/ode.h"
 #include "study/sweep.h"

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/constants.h"
-#include "model/textbook.h"
+#include "problems/textbook.h"
 
 namespace rotoraero {
 namespace {

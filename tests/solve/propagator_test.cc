@@ -13,7 +13,7 @@
 
 #include "core/constants.h"
 #include "core/error.h"
-#include "model/textbook.h"
+#include "problems/textbook.h"
 #include "solve/quasilinearization.h"
 
 namespace rotoraero {

@@ -9,7 +9,7 @@
 
 #include "core/constants.h"
 #include "core/error.h"
-#include "model/textbook.h"
+#include "problems/textbook.h"
 
 namespace rotoraero {
 namespace {

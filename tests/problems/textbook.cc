@@ -1,4 +1,4 @@
-#include "model/textbook.h"
+#include "problems/textbook.h"
 
 #include <cmath>
 #include <string>
@@ -19,7 +19,7 @@ void Resize(int n, Eigen::VectorXd* F, Eigen::MatrixXd* dFdq, Eigen::MatrixXd* d
 
 double MathieuSystem::Stiffness(double psi) const { return (a_ - 2.0 * q_ * std::cos(psi)) / 4.0; }
 
-void MathieuSystem::Evaluate(double psi, const Eigen::VectorXd& x, const Eigen::VectorXd& xdot,
+void MathieuSystem::DoEvaluateJacobians(double psi, const Eigen::VectorXd& x, const Eigen::VectorXd& xdot,
                              Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
                              Eigen::MatrixXd* dFdqdot) const {
   Resize(2, F, dFdq, dFdqdot);
@@ -35,7 +35,7 @@ ConstantCoefficientSystem::ConstantCoefficientSystem(Eigen::MatrixXd A, Eigen::V
   ROTORAERO_ASSERT(c_.size() == A_.rows());
 }
 
-void ConstantCoefficientSystem::Evaluate(double psi, const Eigen::VectorXd& q,
+void ConstantCoefficientSystem::DoEvaluateJacobians(double psi, const Eigen::VectorXd& q,
                                          const Eigen::VectorXd& qdot, Eigen::VectorXd* F,
                                          Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot) const {
   Resize(size(), F, dFdq, dFdqdot);
@@ -71,7 +71,7 @@ Eigen::VectorXd ManufacturedDuffing::Exact(double psi) const {
   return Eigen::Vector2d(p_.a * c + p_.b * s, -p_.a * s + p_.b * c);
 }
 
-void ManufacturedDuffing::Evaluate(double psi, const Eigen::VectorXd& q,
+void ManufacturedDuffing::DoEvaluateJacobians(double psi, const Eigen::VectorXd& q,
                                    const Eigen::VectorXd& qdot, Eigen::VectorXd* F,
                                    Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot) const {
   Resize(2, F, dFdq, dFdqdot);
@@ -121,7 +121,7 @@ void CoupledOscillators::Matrix(double psi, Eigen::MatrixXd* B) const {
   B->bottomRightCorner(m_, m_) = -(C0_ + std::sin(psi) * C1_);
 }
 
-void CoupledOscillators::Evaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+void CoupledOscillators::DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                                   Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
                                   Eigen::MatrixXd* dFdqdot) const {
   Eigen::MatrixXd B;

@@ -1,8 +1,15 @@
-// The only view the solvers (integrators, quasilinearization, Floquet, trim of the
-// textbook models) have of a model: Celi & Friedmann (1988) Eq. (1),
+// The model-solver contract: the only view the solvers (solve/) have of a model,
+// Celi & Friedmann (1988) Eq. (1),
 //   q' = F(q, q'; psi),   F periodic in psi with period 2 pi,
 // its value and its Jacobians dF/dq and dF/dq' (Eqs. 4-5, 18-19). A model that is
 // explicit in q' returns dF/dq' = 0.
+//
+// Non-virtual interface (as Drake's System): the solvers call Evaluate, which checks the
+// sizes and dispatches to the model's protected DoEvaluate (value) or
+// DoEvaluateJacobians (value and Jacobians). A model that implements only DoEvaluate gets
+// its Jacobians by central differences (system/finite_difference.h); a model with
+// analytic or AD Jacobians overrides DoEvaluateJacobians and is checked against the
+// differences with system/jacobian_check.h (docs/architecture.md).
 #pragma once
 
 #include <string>
@@ -39,13 +46,24 @@ class PeriodicSystem {
   // n, the size of q.
   virtual int size() const = 0;
 
-  // F(q, q'; psi). `dFdq` and `dFdqdot` may be null (value only).
-  virtual void Evaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
-                        Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
-                        Eigen::MatrixXd* dFdqdot) const = 0;
+  // F(q, q'; psi) (n) and, where non-null, dF/dq and dF/dq' (n x n); any of the three
+  // may be null. Throws std::invalid_argument unless q and q' have size n, and
+  // std::logic_error if the model returns outputs of the wrong size.
+  void Evaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                Eigen::VectorXd* F, Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot) const;
 
   // Labels of the modes, for the Floquet mode identification. Default: none.
   virtual ModeReference Modes() const { return {}; }
+
+ protected:
+  // F(q, q'; psi) into *F (non-null); q and q' have size n.
+  virtual void DoEvaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                          Eigen::VectorXd* F) const = 0;
+  // F (may be null) and the Jacobians (at least one non-null; a null one is not wanted).
+  // Default: DoEvaluate for F, central differences of DoEvaluate for the Jacobians.
+  virtual void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q,
+                                   const Eigen::VectorXd& qdot, Eigen::VectorXd* F,
+                                   Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot) const;
 };
 
 }  // namespace rotoraero

@@ -1,11 +1,12 @@
-// Textbook periodic systems with known answers, for testing and benchmarking the
-// generic solvers (solve/). Each is a PeriodicSystem q' = F(q, q'; psi) with period
-// 2 pi and q = [y, y'].
+// Test problems: textbook periodic systems with known answers, for testing and
+// benchmarking the generic solvers (solve/); a test-only library (rotoraero::problems),
+// not shipped. Each is a PeriodicSystem q' = F(q, q'; psi) with period 2 pi and
+// q = [y, y'].
 #pragma once
 
 #include <Eigen/Core>
 
-#include "solve/periodic_system.h"
+#include "system/periodic_system.h"
 
 namespace rotoraero {
 
@@ -19,10 +20,17 @@ class MathieuSystem : public PeriodicSystem {
  public:
   MathieuSystem(double a, double q) : a_(a), q_(q) {}
   int size() const override { return 2; }
-  void Evaluate(double psi, const Eigen::VectorXd& x, const Eigen::VectorXd& xdot,
-                Eigen::VectorXd* F, Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot) const override;
   // Stiffness -dF_2/dx = (a - 2 q cos psi) / 4.
   double Stiffness(double psi) const;
+
+ protected:
+  void DoEvaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                  Eigen::VectorXd* F) const override {
+    DoEvaluateJacobians(psi, q, qdot, F, nullptr, nullptr);
+  }
+  void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                           Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
+                           Eigen::MatrixXd* dFdqdot) const override;
 
  private:
   double a_;
@@ -37,9 +45,16 @@ class ConstantCoefficientSystem : public PeriodicSystem {
  public:
   explicit ConstantCoefficientSystem(Eigen::MatrixXd A, Eigen::VectorXd c = Eigen::VectorXd());
   int size() const override { return static_cast<int>(A_.rows()); }
-  void Evaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
-                Eigen::VectorXd* F, Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot) const override;
   ModeReference Modes() const override;
+
+ protected:
+  void DoEvaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                  Eigen::VectorXd* F) const override {
+    DoEvaluateJacobians(psi, q, qdot, F, nullptr, nullptr);
+  }
+  void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                           Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
+                           Eigen::MatrixXd* dFdqdot) const override;
 
  private:
   Eigen::MatrixXd A_;
@@ -65,12 +80,19 @@ class ManufacturedDuffing : public PeriodicSystem {
  public:
   explicit ManufacturedDuffing(const DuffingParameters& p = {}) : p_(p) {}
   int size() const override { return 2; }
-  void Evaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
-                Eigen::VectorXd* F, Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot) const override;
   ModeReference Modes() const override;
   // [x, x'] of the exact periodic solution.
   Eigen::VectorXd Exact(double psi) const;
   const DuffingParameters& parameters() const { return p_; }
+
+ protected:
+  void DoEvaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                  Eigen::VectorXd* F) const override {
+    DoEvaluateJacobians(psi, q, qdot, F, nullptr, nullptr);
+  }
+  void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                           Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
+                           Eigen::MatrixXd* dFdqdot) const override;
 
  private:
   double Forcing(double psi) const;
@@ -87,12 +109,19 @@ class CoupledOscillators : public PeriodicSystem {
  public:
   explicit CoupledOscillators(int modes, double coupling = 0.05, double damping = 0.04);
   int size() const override { return 2 * m_; }
-  void Evaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
-                Eigen::VectorXd* F, Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot) const override;
   ModeReference Modes() const override;
   // dF/dq at psi (the system is linear: F = B(psi) q).
   void Matrix(double psi, Eigen::MatrixXd* B) const;
   const Eigen::VectorXd& frequencies() const { return w_; }
+
+ protected:
+  void DoEvaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                  Eigen::VectorXd* F) const override {
+    DoEvaluateJacobians(psi, q, qdot, F, nullptr, nullptr);
+  }
+  void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                           Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
+                           Eigen::MatrixXd* dFdqdot) const override;
 
  private:
   int m_;
