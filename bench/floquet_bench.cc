@@ -1,6 +1,6 @@
 // Celi & Friedmann's single-pass Floquet algorithm (Eqs. 10-14) against the classic
 // n-pass algorithm, on a 12-state periodic system (6 coupled oscillators with periodic
-// stiffness and damping, model/textbook.h), with CVODE Adams and RK4.
+// stiffness and damping, tests/problems/textbook.h), with CVODE Adams and RK4.
 #include <cmath>
 
 #include <benchmark/benchmark.h>

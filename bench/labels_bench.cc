@@ -6,7 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "blade/case_file.h"
-#include "solve/analysis.h"
+#include "analysis/analysis.h"
 
 namespace rotoraero {
 namespace {

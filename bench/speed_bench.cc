@@ -10,7 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include "blade/case_file.h"
-#include "solve/analysis.h"
+#include "analysis/analysis.h"
 #include "study/sweep.h"
 
 namespace rotoraero {

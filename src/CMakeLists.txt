@@ -1,39 +1,49 @@
-# One library per concern; dependencies run one way:
-# core -> blade -> fem, aero -> model -> solve -> io -> study -> apps.
-function(rotoraero_library name)
-  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cc)
-  if(_srcs)
-    add_library(rotoraero_${name} STATIC ${_srcs})
-    target_include_directories(rotoraero_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
-  else()
-    add_library(rotoraero_${name} INTERFACE)
-    target_include_directories(rotoraero_${name} INTERFACE ${PROJECT_SOURCE_DIR}/src)
-  endif()
-  add_library(rotoraero::${name} ALIAS rotoraero_${name})
-endfunction()
+# One library per layer (README "Layout", docs/architecture.md). A layer links only the
+# layers it may use (scripts/check_layers.py checks the includes against the same table):
+#   core <- system, blade, aero;  blade <- fem;  system, fem, aero, blade <- model;
+#   system <- solve;  model, solve <- analysis <- io <- study <- apps.
+# A dependency is PUBLIC when the layer's headers include it, PRIVATE otherwise.
+set(ROTORAERO_LAYERS core system blade fem aero model solve analysis io study)
 
-foreach(lib core system blade fem aero model solve io study)
-  rotoraero_library(${lib})
+# The case reader (src/blade/case_file.*) is input and output: it belongs to io
+# (issue 13, section 2 moves it to src/io/).
+set(_io_extra ${CMAKE_CURRENT_SOURCE_DIR}/blade/case_file.cc)
+
+foreach(_layer ${ROTORAERO_LAYERS})
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${_layer}/*.cc)
+  if(_layer STREQUAL "blade")
+    list(REMOVE_ITEM _srcs ${_io_extra})
+  elseif(_layer STREQUAL "io")
+    list(APPEND _srcs ${_io_extra})
+  endif()
+  add_library(rotoraero_${_layer} STATIC ${_srcs})
+  target_include_directories(rotoraero_${_layer} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  add_library(rotoraero::${_layer} ALIAS rotoraero_${_layer})
 endforeach()
 
-function(rotoraero_link name)
-  get_target_property(_type rotoraero_${name} TYPE)
-  if(_type STREQUAL "INTERFACE_LIBRARY")
-    target_link_libraries(rotoraero_${name} INTERFACE ${ARGN})
-  else()
-    target_link_libraries(rotoraero_${name} PUBLIC ${ARGN})
-  endif()
-endfunction()
+# Every layer target, lowest first (for installing and exporting them).
+set(ROTORAERO_LIBRARIES)
+foreach(_layer ${ROTORAERO_LAYERS})
+  list(APPEND ROTORAERO_LIBRARIES rotoraero_${_layer})
+endforeach()
+set(ROTORAERO_LIBRARIES ${ROTORAERO_LIBRARIES} PARENT_SCOPE)
+set(ROTORAERO_LAYERS ${ROTORAERO_LAYERS} PARENT_SCOPE)
 
-rotoraero_link(core Eigen3::Eigen fmt::fmt)
-rotoraero_link(system rotoraero::core)
-rotoraero_link(blade rotoraero::core tomlplusplus::tomlplusplus)
-rotoraero_link(fem rotoraero::blade)
-rotoraero_link(aero rotoraero::core)
-rotoraero_link(model rotoraero::system rotoraero::fem rotoraero::aero)
-rotoraero_link(solve rotoraero::model SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared Threads::Threads)
-rotoraero_link(io rotoraero::solve nlohmann_json::nlohmann_json)
-rotoraero_link(study rotoraero::io)
+target_link_libraries(rotoraero_core PUBLIC Eigen3::Eigen fmt::fmt)
+target_link_libraries(rotoraero_system PUBLIC rotoraero::core)
+target_link_libraries(rotoraero_blade PUBLIC rotoraero::core)
+target_link_libraries(rotoraero_fem PUBLIC rotoraero::blade rotoraero::core)
+target_link_libraries(rotoraero_aero PUBLIC rotoraero::core)
+target_link_libraries(rotoraero_model PUBLIC rotoraero::system rotoraero::fem rotoraero::aero
+                                             rotoraero::blade rotoraero::core)
+target_link_libraries(rotoraero_solve PUBLIC rotoraero::system rotoraero::core
+                                      PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
+target_link_libraries(rotoraero_analysis PUBLIC rotoraero::model rotoraero::solve rotoraero::fem
+                                                rotoraero::aero rotoraero::blade
+                                                rotoraero::system rotoraero::core)
+target_link_libraries(rotoraero_io PUBLIC rotoraero::analysis nlohmann_json::nlohmann_json
+                                   PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(rotoraero_study PUBLIC rotoraero::io Threads::Threads)
 
 # The paper's baseline case files, compiled into `rotoraero paper` so it runs from any
 # directory (src/study/baseline_cases.h.in).

@@ -4,7 +4,12 @@
 // computes the section's kinematics numerically from the deformed blade and hands
 // them over; the section model returns loads. Nothing outside a SectionModel depends
 // on its algebraic form, so another model (an airfoil table, stall, Mach effects)
-// drops in by implementing this interface.
+// drops in by implementing this interface and is chosen in aero/factory.h.
+//
+// A section model may carry aerodynamic states x_a (dynamic inflow, dynamic stall: issue
+// 14): num_states() of them per section, their derivative x_a' = g(x_a, kinematics) from
+// StateDerivatives, and their values handed to Loads in SectionKinematics::states. The
+// quasi-steady model has none.
 //
 // Frame: the deformed section frame (xi along the deformed elastic axis, outward;
 // eta along the chord, positive towards the leading edge; zeta normal to the chord,
@@ -34,6 +39,9 @@ struct SectionKinematics {
                     // noncirculatory terms
   T pitch_accel;    // d(pitch_rate)/dpsi
   double r;         // spanwise station from the rotation axis (nondimensional)
+  // The section's aerodynamic states (SectionModel::num_states() of them); null for a
+  // model without states.
+  const T* states = nullptr;
 };
 
 // Section constants at a station.
@@ -62,6 +70,13 @@ class SectionModel {
                                      const SectionGeometry& g, double air_density) const = 0;
   virtual SectionLoads<Ad> Loads(const SectionKinematics<Ad>& k, const SectionGeometry& g,
                                  double air_density) const = 0;
+
+  // Number of aerodynamic states per section. Default: none (quasi-steady).
+  virtual int num_states() const { return 0; }
+  // Their derivatives d(x_a)/dpsi (num_states() of them) at kinematics `k`, whose
+  // `states` points at the current x_a. Default: nothing (no states).
+  virtual void StateDerivatives(const SectionKinematics<double>& k, const SectionGeometry& g,
+                                double air_density, double* derivatives) const {}
 };
 
 // Implements both virtual overloads from one template member `template <class T>

@@ -536,8 +536,8 @@ Field ArrayField(std::string key, Get get) {
 
 const std::vector<std::string>& Sections() {
   static const auto* sections = new std::vector<std::string>{
-      "case", "model", "blade", "blade.targets", "rotor", "flight", "solution", "trim",
-      "controls"};
+      "case", "model", "blade", "blade.targets", "rotor", "flight", "aero", "solution",
+      "trim", "controls"};
   return *sections;
 }
 
@@ -577,6 +577,8 @@ const std::vector<Field>& Schema() {
       NumberField("rotor.flat_plate_area", [](Case& c) { return &c.rotor.flat_plate_area; }),
       NumberField("rotor.moment_coefficient", [](Case& c) { return &c.rotor.moment_coefficient; }),
       NumberField("flight.mu", [](Case& c) { return &c.flight.mu; }),
+      EnumField<SectionModelType>("aero.model", [](Case& c) { return &c.aero.model; },
+                                  {{"quasi-steady", SectionModelType::kQuasiSteady}}),
       EnumField<Basis>("solution.basis", [](Case& c) { return &c.solution.basis; },
                        {{"coupled", Basis::kCoupled}, {"uncoupled", Basis::kUncoupled}}),
       IntegerField("solution.modes", [](Case& c) { return &c.solution.modes; }),

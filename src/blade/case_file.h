@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "blade/case.h"
+#include "analysis/case.h"
 
 namespace rotoraero {
 

@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "blade/case.h"
+#include "blade/blade.h"
 
 namespace rotoraero {
 
@@ -21,7 +21,7 @@ inline constexpr std::array<const char*, kNumFields> kFieldNames = {
 
 enum class DofType { kFlap, kLag, kTorsion };
 
-// Properties sampled at one Gauss point (nondimensional; see blade/case.h).
+// Properties sampled at one Gauss point (nondimensional; see blade/blade.h).
 struct StationProperties {
   double x;       // distance from the blade root along the undeformed elastic axis
   double weight;  // quadrature weight including the element length

@@ -2,9 +2,9 @@
 
 namespace rotoraero {
 
-Structure BuildStructure(const Case& c) {
-  TargetSolution t = ResolveTargets(c.blade, c.solution.gauss_points);
-  Mesh mesh(t.blade, c.solution.gauss_points);
+Structure BuildStructure(const BladeProperties& blade, int gauss_points) {
+  TargetSolution t = ResolveTargets(blade, gauss_points);
+  Mesh mesh(t.blade, gauss_points);
   return Structure{std::move(t), std::move(mesh)};
 }
 

@@ -1,8 +1,8 @@
-// The blade's structural model ready for analysis: the case's blade with its
-// stiffnesses resolved from the target frequencies, and its finite-element mesh.
+// The blade's structural model ready for analysis: the blade with its stiffnesses
+// resolved from the target frequencies, and its finite-element mesh.
 #pragma once
 
-#include "blade/case.h"
+#include "blade/blade.h"
 #include "fem/mesh.h"
 #include "fem/targets.h"
 
@@ -13,7 +13,7 @@ struct Structure {
   Mesh mesh;
 };
 
-// Throws InputError for an unreachable target.
-Structure BuildStructure(const Case& c);
+// `gauss_points` per element. Throws InputError for an unreachable target.
+Structure BuildStructure(const BladeProperties& blade, int gauss_points);
 
 }  // namespace rotoraero

@@ -7,7 +7,7 @@
 // of the blade, not of the case's mesh.
 #pragma once
 
-#include "blade/case.h"
+#include "blade/blade.h"
 
 namespace rotoraero {
 

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "solve/analysis.h"
+#include "analysis/analysis.h"
 
 namespace rotoraero {
 

@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 
+#include "aero/factory.h"
 #include "aero/quasi_steady.h"
 #include "core/error.h"
 #include "core/phase_timer.h"
@@ -158,7 +159,7 @@ void BladeSystem::DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, cons
   }
 }
 
-BasisChoice ChooseBasis(const Structure& s, const SolutionOptions& o, double theta0) {
+BasisChoice ChooseBasis(const Structure& s, const BasisOptions& o, double theta0) {
   BasisChoice b;
   const Mesh& mesh = s.mesh;
   const int nd = mesh.num_dofs();
@@ -206,14 +207,8 @@ BasisChoice ChooseBasis(const Structure& s, const SolutionOptions& o, double the
   return b;
 }
 
-BladeSystemOptions SystemOptionsFrom(const SolutionOptions& o) {
-  BladeSystemOptions s;
-  s.jacobian = o.jacobian;
-  s.fd_step = o.fd_step;
-  return s;
-}
-
-std::unique_ptr<BladeSystem> MakeBladeSystem(const Case& c, const Structure& s,
+std::unique_ptr<BladeSystem> MakeBladeSystem(const Structure& s, const RotorProperties& rotor,
+                                             const AeroOptions& aero, const BasisOptions& basis,
                                              const OperatingPoint& point,
                                              const BladeSystemOptions& options,
                                              std::vector<Mode>* chosen) {
@@ -221,18 +216,19 @@ std::unique_ptr<BladeSystem> MakeBladeSystem(const Case& c, const Structure& s,
   double flap_inertia = 0.0;
   for (const auto& st : mesh.stations())
     flap_inertia += st.weight * st.mass * std::pow(mesh.root_offset() + st.x, 2);
-  std::shared_ptr<const SectionModel> aero;
+  std::shared_ptr<const SectionModel> section;
   double rho = 0.0;
-  if (c.rotor.lock_number > 0.0) {
-    aero = std::make_shared<QuasiSteadyAero>(c.rotor.lift_slope, c.rotor.drag_coefficient,
-                                             c.rotor.moment_coefficient);
-    rho = AirDensityFromLockNumber(c.rotor.lock_number, c.rotor.lift_slope, mesh.chord(),
+  if (rotor.lock_number > 0.0) {
+    section = MakeSectionModel(aero, {.lift_slope = rotor.lift_slope,
+                                      .drag_coefficient = rotor.drag_coefficient,
+                                      .moment_coefficient = rotor.moment_coefficient});
+    rho = AirDensityFromLockNumber(rotor.lock_number, rotor.lift_slope, mesh.chord(),
                                    flap_inertia);
   }
-  BasisChoice b = ChooseBasis(s, c.solution, point.theta0);
+  BasisChoice b = ChooseBasis(s, basis, point.theta0);
   if (chosen) *chosen = b.chosen;
-  return std::make_unique<BladeSystem>(BladeOperator(mesh, aero, rho), point, std::move(b.basis),
-                                       std::move(b.modes), options);
+  return std::make_unique<BladeSystem>(BladeOperator(mesh, section, rho), point,
+                                       std::move(b.basis), std::move(b.modes), options);
 }
 
 }  // namespace rotoraero

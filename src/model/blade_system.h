@@ -12,7 +12,8 @@
 
 #include <Eigen/Core>
 
-#include "blade/case.h"
+#include "aero/factory.h"
+#include "blade/blade.h"
 #include "fem/modes.h"
 #include "fem/structure.h"
 #include "model/blade_operator.h"
@@ -20,9 +21,11 @@
 
 namespace rotoraero {
 
+enum class JacobianMethod { kAutomatic, kFiniteDifference };
+
 struct BladeSystemOptions {
   JacobianMethod jacobian = JacobianMethod::kAutomatic;
-  double fd_step = 1e-6;
+  double fd_step = 1e-6;  // h of Celi & Friedmann Eqs. (20)-(21)
   OperatorTerms terms;
 };
 
@@ -84,23 +87,38 @@ class BladeSystem : public PeriodicSystem {
   Eigen::MatrixXd m0_inv_;
 };
 
-// The basis and mode labels for a case: coupled or uncoupled rotating modes computed
-// at root pitch `theta0` (the paper: the collective), or the identity (nodal), with
-// the mode reference used to label Floquet exponents.
+enum class Basis { kCoupled, kUncoupled };
+enum class Coordinates { kModal, kNodal };
+
+// The coordinates of the blade system ([solution] basis, modes, modes_per_dof,
+// coordinates of a case).
+struct BasisOptions {
+  Basis basis = Basis::kCoupled;
+  // Coupled basis: number of rotating coupled modes. 12 (not the paper's 6) so the least
+  // damped exponents are converged: the basis convergence study in docs/user-guide.md.
+  int modes = 12;
+  int modes_per_dof = 2;  // uncoupled basis: modes per degree of freedom (flap, lag, torsion)
+  Coordinates coordinates = Coordinates::kModal;
+};
+
+// The basis and mode labels: coupled or uncoupled rotating modes computed at root pitch
+// `theta0` (the paper: the collective), or the identity (nodal), with the mode reference
+// used to label Floquet exponents.
 struct BasisChoice {
   Eigen::MatrixXd basis;
   ModeReference modes;
   std::vector<Mode> chosen;  // the modes of the basis, increasing frequency
 };
-BasisChoice ChooseBasis(const Structure& s, const SolutionOptions& o, double theta0);
+BasisChoice ChooseBasis(const Structure& s, const BasisOptions& o, double theta0);
 
-// The blade system of a case at an operating point (aerodynamics per the case's rotor),
-// with the basis of ChooseBasis at the point's collective; `chosen`, if given, receives
-// the basis's modes.
-std::unique_ptr<BladeSystem> MakeBladeSystem(const Case& c, const Structure& s,
+// The blade system at an operating point: the section model of `aero` (aero/factory.h)
+// with the airfoil constants and the air (Lock number) of `rotor`, no air for a zero Lock
+// number, the basis of ChooseBasis at the point's collective; `chosen`, if given,
+// receives the basis's modes.
+std::unique_ptr<BladeSystem> MakeBladeSystem(const Structure& s, const RotorProperties& rotor,
+                                             const AeroOptions& aero, const BasisOptions& basis,
                                              const OperatingPoint& point,
                                              const BladeSystemOptions& options,
                                              std::vector<Mode>* chosen = nullptr);
-BladeSystemOptions SystemOptionsFrom(const SolutionOptions& o);
 
 }  // namespace rotoraero

@@ -8,23 +8,6 @@
 
 namespace rotoraero {
 
-namespace {
-
-RigidFlapParameters FromCase(const Case& c, const RigidFlapControls& controls) {
-  RigidFlapParameters p;
-  p.lock_number = c.model.lock_number;
-  p.flap_frequency = c.model.flap_frequency;
-  p.mu = c.flight.mu;
-  p.theta0 = controls.theta0;
-  p.theta1c = controls.theta1c;
-  p.theta1s = controls.theta1s;
-  p.twist = controls.twist;
-  p.inflow = controls.inflow;
-  return p;
-}
-
-}  // namespace
-
 RigidFlap::RigidFlap(const RigidFlapParameters& parameters) : p_(parameters) {
   if (!(p_.lock_number >= 0.0)) {
     throw InputError("", "model.lock_number", fmt::format("must be >= 0, got {}", p_.lock_number));
@@ -37,9 +20,6 @@ RigidFlap::RigidFlap(const RigidFlapParameters& parameters) : p_(parameters) {
     throw InputError("", "flight.mu", fmt::format("must be >= 0, got {}", p_.mu));
   }
 }
-
-RigidFlap::RigidFlap(const Case& c, const RigidFlapControls& controls)
-    : RigidFlap(FromCase(c, controls)) {}
 
 // (gamma/8)(1 + (4/3) mu sin psi)
 double RigidFlap::Damping(double psi) const {

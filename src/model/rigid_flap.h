@@ -18,7 +18,6 @@
 // (4/3) mu sin psi)).
 #pragma once
 
-#include "blade/case.h"
 #include "system/periodic_system.h"
 
 namespace rotoraero {
@@ -34,7 +33,7 @@ struct RigidFlapParameters {
   double inflow = 0.0;          // lambda, positive down through the disk
 };
 
-// The controls and inflow of a rigid-flap case (not in Case: trim sets them).
+// The controls and inflow of a rigid-flap analysis (the trim sets them).
 struct RigidFlapControls {
   double theta0 = 0.0;
   double theta1c = 0.0;
@@ -46,8 +45,6 @@ struct RigidFlapControls {
 class RigidFlap : public PeriodicSystem {
  public:
   explicit RigidFlap(const RigidFlapParameters& parameters);
-  // gamma = model.lock_number, p = model.flap_frequency, mu = flight.mu.
-  explicit RigidFlap(const Case& c, const RigidFlapControls& controls = {});
 
   int size() const override { return 2; }
   // One mode "flap1" (type "flap") of frequency p.

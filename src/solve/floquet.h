@@ -12,13 +12,14 @@
 
 #include <Eigen/Core>
 
-#include "blade/case.h"
 #include "solve/ode.h"
 
 namespace rotoraero {
 
 // B(psi), n x n. One call per right-hand side evaluation of Eq. (9) or Eq. (11).
 using MatrixFunction = std::function<void(double psi, Eigen::MatrixXd* B)>;
+
+enum class FloquetAlgorithm { kSinglePass, kNPass };
 
 struct FloquetOptions {
   OdeOptions ode;

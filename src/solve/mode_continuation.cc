@@ -473,4 +473,9 @@ std::vector<IdentifiedMode> LabelByContinuation(const std::vector<FloquetExponen
   return merged;
 }
 
+std::vector<IdentifiedMode> LabelModes(const QuasilinearizationReport& response,
+                                       const ModeReference& reference) {
+  return LabelByContinuation(response.exponents(), response.linearization, reference);
+}
+
 }  // namespace rotoraero

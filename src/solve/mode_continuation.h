@@ -23,6 +23,7 @@
 #include "solve/floquet.h"
 #include "solve/mode_identification.h"
 #include "solve/periodic_interpolant.h"
+#include "solve/quasilinearization.h"
 #include "system/periodic_system.h"
 
 namespace rotoraero {
@@ -57,5 +58,12 @@ Eigen::MatrixXd ContinuationStart(const ModeReference& reference, int n);
 // (index k + K/2 - 1), normalized to sum 1. For a real multiplier (omega_principal 0 or
 // 1/2) the harmonics k and -k - 2 omega_principal are one frequency and are summed.
 Eigen::VectorXd HarmonicEnergy(const Eigen::MatrixXcd& p, double omega_principal, bool is_real);
+
+// Labels the exponents of the last linearization of `response` and puts their
+// frequencies on their branches, by continuation from the clean modes of `reference`
+// (solve/mode_continuation.h): the same at a point of a sweep as alone.
+std::vector<IdentifiedMode> LabelModes(const QuasilinearizationReport& response,
+                                       const ModeReference& reference);
+
 
 }  // namespace rotoraero

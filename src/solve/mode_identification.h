@@ -16,12 +16,14 @@
 // and a'_r ~ i (omega + j) a_r, so a forward rotation means j >= 0.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "solve/floquet.h"
+#include "solve/quasilinearization.h"
 #include "system/periodic_system.h"
 
 namespace rotoraero {
@@ -95,5 +97,15 @@ std::vector<IdentifiedMode> TrackModes(const std::vector<IdentifiedMode>& previo
                                        const std::vector<FloquetExponent>& exponents,
                                        const ModeReference& reference,
                                        const ModeIdentificationOptions& options = {});
+
+// The trace identity (Liouville): the sum of all n characteristic exponents equals the
+// azimuthal mean of tr B of the linearization they come from (both per rev).
+struct TraceCheck {
+  double sum_exponents = std::numeric_limits<double>::quiet_NaN();
+  double mean_trace = std::numeric_limits<double>::quiet_NaN();
+};
+
+// The trace identity of the last linearization of `response` (NaN if there is none).
+TraceCheck CheckTrace(const QuasilinearizationReport& response);
 
 }  // namespace rotoraero

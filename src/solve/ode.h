@@ -12,8 +12,6 @@
 
 #include <Eigen/Core>
 
-#include "blade/case.h"
-
 namespace rotoraero {
 
 // g(psi, x) -> xdot. One call is one "function evaluation" (Celi & Friedmann Fig. 3).
@@ -53,11 +51,14 @@ class HermiteTrajectory {
   Eigen::MatrixXd xdot_;  // column i: x'(psi_i)
 };
 
+enum class Integrator { kAdams, kRk4 };
+
 struct OdeOptions {
   Integrator method = Integrator::kAdams;
   // e_R = e_A: CVODE relative and absolute tolerance (local error test
-  // e_L <= e_R |x_i| + e_A per component). Range (0, 1).
-  double tolerance = 1e-6;
+  // e_L <= e_R |x_i| + e_A per component). Range (0, 1). 1e-10: the accuracy study of
+  // docs/solvers.md (the case files' default).
+  double tolerance = 1e-10;
   // RK4: steps per 2 pi of psi; a span of length L takes ceil(rk4_steps L / (2 pi)).
   int rk4_steps = 720;
   // CVODE: maximum Adams order (1..12) and internal steps per Integrate call.

@@ -40,20 +40,6 @@ void QuasilinearizationOptions::Validate() const {
   }
 }
 
-QuasilinearizationOptions QuasilinearizationOptionsFrom(const SolutionOptions& solution) {
-  QuasilinearizationOptions options;
-  options.ode.method = solution.integrator;
-  options.ode.tolerance = solution.tolerance;
-  options.ode.rk4_steps = solution.rk4_steps;
-  options.floquet = solution.floquet;
-  options.tolerance = solution.ql_tolerance;
-  options.max_iterations = solution.ql_max_iterations;
-  options.samples = solution.samples;
-  options.method = solution.method;
-  options.predictive_stop = solution.method == SolutionMethod::kPropagator;
-  return options;
-}
-
 namespace {
 
 thread_local IterationObserver t_observer;

@@ -15,7 +15,6 @@
 
 #include <Eigen/Core>
 
-#include "blade/case.h"
 #include "solve/floquet.h"
 #include "solve/ode.h"
 #include "solve/periodic_interpolant.h"
@@ -23,6 +22,12 @@
 
 namespace rotoraero {
 
+// How each quasilinearization iteration solves its linear periodic problem
+// (docs/solvers.md): Magnus propagators over the tabulated B, f, or the paper's
+// integration of Eqs. (6) and (11) with the ODE solver.
+enum class SolutionMethod { kPropagator, kIntegrate };
+
+// The defaults are the validated ones of the case files (docs/solvers.md, docs/user-guide.md).
 struct QuasilinearizationOptions {
   OdeOptions ode;  // integrator, e_R = e_A, rk4_steps (trajectory recording is set here)
   FloquetAlgorithm floquet = FloquetAlgorithm::kSinglePass;
@@ -31,19 +36,19 @@ struct QuasilinearizationOptions {
   //   max |eta^k - eta^{k-1}| (matched exponents, per rev)              < tolerance.
   // The response can only converge to about the integration accuracy: keep
   // tolerance >= ode.tolerance.
-  double tolerance = 1e-6;
+  double tolerance = 1e-5;
   int max_iterations = 20;  // >= 1
   // Also converged, without the confirming iteration, when the response change is below
   // `tolerance` and the changes predicted for the next iteration from the quadratic
   // convergence (response d_k^2 / d_{k-1}, exponents e_k d_k / d_{k-1}) are below
-  // tolerance / 10 (docs/solvers.md, "Stopping test"). Set for the propagator method.
-  bool predictive_stop = false;
+  // tolerance / 10 (docs/solvers.md, "Stopping test"). Meant for the propagator method.
+  bool predictive_stop = true;
   // Linearization samples per period. 0: the model and its Jacobians are evaluated at
   // every azimuth the integrator asks for, as Celi & Friedmann do. N >= 8: B^k and f^k
   // are evaluated at N equally spaced azimuths and interpolated trigonometrically
   // (spectrally accurate; N/2 - 1 harmonics), so one iteration costs N model
   // evaluations whatever the integrator does.
-  int samples = 0;
+  int samples = 64;
   // Samples of the stored response q^{k+1}(psi) (trigonometric interpolation; the
   // response at the samples comes from the integrator's dense output). With samples > 0
   // the response uses the same azimuths.
@@ -55,15 +60,12 @@ struct QuasilinearizationOptions {
   // iteration by step doubling from the number of stored response samples (estimated
   // error of the exponents and of q(0) <= propagator_accuracy) unless `intervals` > 0
   // fixes it (a multiple of the stored response samples).
-  SolutionMethod method = SolutionMethod::kIntegrate;
+  SolutionMethod method = SolutionMethod::kPropagator;
   int intervals = 0;
   double propagator_accuracy = 2e-7;
 
   void Validate() const;  // throws InputError
 };
-
-// solution.integrator, tolerance, rk4_steps, floquet, ql_tolerance, ql_max_iterations.
-QuasilinearizationOptions QuasilinearizationOptionsFrom(const SolutionOptions& solution);
 
 struct QuasilinearizationIteration {
   int iteration = 0;                       // k = 0, 1, ...: linearization about q^k

@@ -20,7 +20,7 @@ double HighestBasisFrequency(const Case& c, const Structure& s) {
     ModeSet all = ComputeModes(s.mesh, {.uncoupled = false, .theta = 0.0});
     return all.modes.back().frequency;
   }
-  return ChooseBasis(s, c.solution, 0.0).chosen.back().frequency;
+  return ChooseBasis(s, BasisOptionsFrom(c.solution), 0.0).chosen.back().frequency;
 }
 
 // Classic RK4 is stable on the imaginary axis for |lambda h| <= 2 sqrt(2) (Hairer &

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "blade/case.h"
+#include "analysis/case.h"
 #include "blade/case_file.h"
 #include "fem/structure.h"
 

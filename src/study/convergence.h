@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "blade/case.h"
+#include "analysis/case.h"
 #include "study/sweep.h"
 
 namespace rotoraero {

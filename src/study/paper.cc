@@ -66,7 +66,7 @@ std::string OnsetText(double onset) {
 }
 
 // The paper's basis, set explicitly on every run of the reproduction; the twin runs
-// ("+c") take the converged default of the case files (blade/case.h).
+// ("+c") take the converged default of the case files (analysis/case.h).
 const char* const kPaperBasis = "solution.modes=6";
 const char* const kConverged = "+c";
 const char* const kPaperMethod = "solution.method=integrate";

@@ -2,7 +2,7 @@
 // the shipped baselines (compiled in), written as CSV data, gnuplot plots and
 // DIR/REPORT.md, which sets each table and figure beside the paper's stated finding and
 // says, with the numbers, whether we reproduce it: with the paper's six coupled modes
-// and, for every stability item, again with the converged default basis (blade/case.h).
+// and, for every stability item, again with the converged default basis (analysis/case.h).
 // DIR/SUMMARY.md is the summary table alone.
 #pragma once
 

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "blade/case.h"
+#include "analysis/case.h"
 #include "blade/case_file.h"
 #include "fem/structure.h"
 #include "io/sweep_spec.h"
-#include "solve/analysis.h"
+#include "analysis/analysis.h"
 
 namespace rotoraero {
 

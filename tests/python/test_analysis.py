@@ -66,7 +66,7 @@ def test_the_analysed_blades_own_hub_loads_and_trusted_flags(rigid):
     h = a.hub_loads
     assert a.trim_type == "propulsive"
     assert h["available"] and h["blades"] == 4 and h["vibratory"]["per_rev"] == 4
-    # The CLI's numbers (their physics: tests/solve/analysis_hub_loads_test.cc).
+    # The CLI's numbers (their physics: tests/analysis/analysis_hub_loads_test.cc).
     cli = cli_json("analyze", rigid, "--mu", 0.3)["trim"]["hub_loads"]
     assert {k: h[k] for k in ("CT", "CH", "CY", "CMx", "CMy")} == \
         {k: cli[k] for k in ("CT", "CH", "CY", "CMx", "CMy")}
@@ -91,7 +91,7 @@ def test_elastic_analysis_equals_the_clis_json(stiff):
     np.testing.assert_array_equal(a.exponents.real, [e["real"] for e in cli["stability"]["exponents"]])
     np.testing.assert_array_equal(a.tip_torsion_deg, cli["response"]["tip"]["torsion_deg"])
     assert len(a.history) == cli["response"]["iterations"]
-    # The trace identity: sum of all exponents = mean tr B (solve/analysis.h).
+    # The trace identity: sum of all exponents = mean tr B (analysis/analysis.h).
     assert a.floquet_exponents.real.sum() == pytest.approx(a.trace_mean, abs=1e-6)
     assert len(a.basis_modes) == 6 and a.modes[0].eigenvector.dtype == np.complex128
 

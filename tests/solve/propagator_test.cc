@@ -143,6 +143,8 @@ QuasilinearizationOptions PropagatorOptions() {
   QuasilinearizationOptions o;
   o.method = SolutionMethod::kPropagator;
   o.samples = 64;
+  o.ode.tolerance = 1e-6;  // as before the library took the case files' defaults
+  o.predictive_stop = false;
   o.tolerance = 1e-8;
   o.max_iterations = 12;
   return o;

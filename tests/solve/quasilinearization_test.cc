@@ -14,8 +14,12 @@
 namespace rotoraero {
 namespace {
 
+// The paper's integration of Eqs. (6) and (11), no sampling, no predictive stop.
 QuasilinearizationOptions Options(Integrator method, double tolerance, double ql_tolerance) {
   QuasilinearizationOptions o;
+  o.method = SolutionMethod::kIntegrate;
+  o.samples = 0;
+  o.predictive_stop = false;
   o.ode.method = method;
   o.ode.tolerance = tolerance;
   o.ode.rk4_steps = 720;
@@ -190,25 +194,6 @@ TEST(QuasilinearizationTest, SingularMonodromyIsReported) {
   EXPECT_EQ(r.history.size(), 1u);
 }
 
-TEST(QuasilinearizationTest, OptionsFromSolutionOptions) {
-  SolutionOptions s;
-  s.integrator = Integrator::kRk4;
-  s.tolerance = 1e-5;
-  s.rk4_steps = 360;
-  s.floquet = FloquetAlgorithm::kNPass;
-  s.ql_tolerance = 1e-4;
-  s.ql_max_iterations = 7;
-  const QuasilinearizationOptions o = QuasilinearizationOptionsFrom(s);
-  EXPECT_EQ(o.ode.method, Integrator::kRk4);
-  EXPECT_EQ(o.ode.tolerance, 1e-5);
-  EXPECT_EQ(o.ode.rk4_steps, 360);
-  EXPECT_EQ(o.floquet, FloquetAlgorithm::kNPass);
-  EXPECT_EQ(o.tolerance, 1e-4);
-  EXPECT_EQ(o.max_iterations, 7);
-  QuasilinearizationOptions bad = o;
-  bad.max_iterations = 0;
-  EXPECT_THROW(bad.Validate(), InputError);
-}
 
 }  // namespace
 }  // namespace rotoraero

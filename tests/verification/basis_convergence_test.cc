@@ -1,5 +1,5 @@
 // ctest-labels: verification slow
-// Basis convergence of the default basis (blade/case.h, solution.modes = 12) at the
+// Basis convergence of the default basis (analysis/case.h, solution.modes = 12) at the
 // stiff baseline's worst point, mu = 0.5: its least damped exponents against a much
 // larger modal basis. The reference would be the nodal model (every degree of freedom),
 // but a nodal analysis at mu = 0.5 does not finish in 10 minutes today (issue 11), so
@@ -11,7 +11,7 @@
 #include <string>
 
 #include "blade/case_file.h"
-#include "solve/analysis.h"
+#include "analysis/analysis.h"
 
 namespace rotoraero {
 namespace {

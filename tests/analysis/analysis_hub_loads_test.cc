@@ -1,4 +1,4 @@
-// Hub loads from the blade's own periodic response (solve/hub_loads.h, docs/theory.md
+// Hub loads from the blade's own periodic response (model/hub_loads.h, docs/theory.md
 // Eqs. (H1)-(H8)): the harmonic filter of the blade sum on synthetic samples, the
 // elastic stiff blade against blade-element closed forms and an independent strip
 // quadrature, and the rigid flapping blade against the rigid-blade trim's closed form.
@@ -9,8 +9,8 @@
 #include "blade/case_file.h"
 #include "core/error.h"
 #include "core/constants.h"
-#include "solve/analysis.h"
-#include "solve/hub_loads.h"
+#include "analysis/analysis.h"
+#include "model/hub_loads.h"
 
 namespace rotoraero {
 namespace {

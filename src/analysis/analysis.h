@@ -8,11 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "blade/case.h"
+#include "analysis/case.h"
+#include "analysis/trim.h"
 #include "core/phase_timer.h"
 #include "fem/structure.h"
 #include "model/blade_system.h"
-#include "solve/hub_loads.h"
+#include "model/hub_loads.h"
+#include "solve/mode_continuation.h"
 #include "solve/mode_identification.h"
 #include "solve/quasilinearization.h"
 #include "solve/trim.h"
@@ -23,13 +25,6 @@ namespace rotoraero {
 struct TipResponse {
   std::vector<double> psi_deg;
   std::vector<double> flap, lag, torsion_deg;  // w/R, v/R, phi (degrees) at the tip
-};
-
-// The trace identity (Liouville): the sum of all n characteristic exponents equals the
-// azimuthal mean of tr B of the linearization they come from (both per rev).
-struct TraceCheck {
-  double sum_exponents = std::numeric_limits<double>::quiet_NaN();
-  double mean_trace = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct AnalysisResult {
@@ -46,7 +41,7 @@ struct AnalysisResult {
   TraceCheck trace;
   TipResponse tip;
   // The analysed blade's own hub loads from its converged periodic response
-  // (solve/hub_loads.h); not available without air or without a converged response.
+  // (model/hub_loads.h); not available without air or without a converged response.
   RotorHubLoads hub_loads;
   PhaseTimes times;  // exclusive CPU time by phase of this analysis (Celi & Friedmann Fig. 2)
   bool ok() const { return trim.converged && response.converged; }
@@ -58,25 +53,11 @@ struct AnalysisOptions {
 };
 
 // Structure of a case (targets resolved, mesh built): shareable between points.
-// The rigid-blade trim takes the blade's uncoupled first flap frequency.
+// The rigid-blade trim takes the blade's uncoupled first flap frequency. The trims are
+// those of analysis/trim.h; the labels and the trace check those of
+// solve/mode_continuation.h and solve/mode_identification.h.
 AnalysisResult Analyze(const Case& c, const Structure& s, double mu,
                        const AnalysisOptions& options = {});
-
-// Labels the exponents of the last linearization of `response` and puts their
-// frequencies on their branches, by continuation from the clean modes of `reference`
-// (solve/mode_continuation.h): the same at a point of a sweep as alone.
-std::vector<IdentifiedMode> LabelModes(const QuasilinearizationReport& response,
-                                       const ModeReference& reference);
-
-// The trace identity of the last linearization of `response` (NaN if there is none).
-TraceCheck CheckTrace(const QuasilinearizationReport& response);
-
-// The rigid-blade propulsive trim alone (whatever trim.type), from the case's [controls]
-// where given.
-TrimResult TrimCase(const Case& c, const Structure& s, double mu);
-
-// x with the case's [controls] in place where given (degrees to radians).
-TrimVector ControlGuess(const Case& c, TrimVector x);
 
 // The analysis of a case by trim.type (docs/theory.md, "Trim types"): propulsive, the
 // rigid-blade trim; coupled, wind-tunnel and fixed, trims of the analysed model's own

@@ -18,7 +18,7 @@
 #include "io/analysis_report.h"
 #include "model/blade_system.h"
 #include "problems/textbook.h"
-#include "solve/analysis.h"
+#include "analysis/analysis.h"
 #include "solve/ode.h"
 #include "study/sweep.h"
 

@@ -11,22 +11,31 @@
 // times its N_b-th harmonic. Harmonics by the discrete Fourier transform of equally
 // spaced samples, d/dpsi -> i n (exact for the trigonometric interpolant).
 //
-// Frame (as the trim, solve/trim.h): X aft (psi = 0 downstream), Y towards the
+// Frame (as the trim, model/propulsive_trim.h): X aft (psi = 0 downstream), Y towards the
 // advancing side (psi = 90 deg), Z up along the shaft; C_T = F_Z, C_H = F_X, C_Y = F_Y,
 // C_My = M_Y (nose up), C_Mx = -M_X (advancing side down). Forces by
 // rho pi R^2 (Omega R)^2, moments by rho pi R^3 (Omega R)^2 (Eq. (H1)).
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
-#include "blade/case.h"
+#include <Eigen/Core>
+
+#include "blade/blade.h"
 #include "model/blade_system.h"
 #include "model/rigid_flap.h"
-#include "solve/quasilinearization.h"
 
 namespace rotoraero {
+
+// A periodic response of the model, q(psi) and q'(psi) (e.g. the quasilinearization's,
+// solve/quasilinearization.h); empty functions: there is none.
+struct PeriodicResponse {
+  std::function<Eigen::VectorXd(double psi)> q, qdot;
+  bool empty() const { return !q || !qdot; }
+};
 
 struct HubLoadCoefficients {
   double CT = 0.0, CH = 0.0, CY = 0.0, CMx = 0.0, CMy = 0.0;
@@ -58,15 +67,14 @@ RotorHubLoads RotorLoadsFromSamples(const std::vector<BladeLoadSample>& samples,
 // of the section's mass distribution (centre of mass at e_g along the chord, second
 // moments km1^2, km2^2, as the inertia of the virtual work). `samples` azimuths (at
 // least 4 N_b are taken).
-RotorHubLoads ElasticBladeHubLoads(const BladeSystem& system,
-                                   const QuasilinearizationReport& response, int blades,
-                                   int samples = 128);
+RotorHubLoads ElasticBladeHubLoads(const BladeSystem& system, const PeriodicResponse& response,
+                                   int blades, int samples = 128);
 
 // The rigid flapping blade of model/rigid_flap.h (Eq. (H8)): the strip-theory section
 // loads of its flap equation (lift slope and solidity of `rotor`, profile drag C_d0),
 // hub moment = flap-spring moment (p^2 - 1) I_b Omega^2 beta, inertia of a uniform blade
 // (first mass moment 3 I_b / (2 R)). `samples` azimuths (at least 4 N_b are taken).
 RotorHubLoads RigidFlapHubLoads(const RigidFlap& system, const RotorProperties& rotor,
-                                const QuasilinearizationReport& response, int samples = 128);
+                                const PeriodicResponse& response, int samples = 128);
 
 }  // namespace rotoraero

@@ -1,4 +1,4 @@
-#include "solve/hub_loads.h"
+#include "model/hub_loads.h"
 
 #include <algorithm>
 #include <cmath>
@@ -85,9 +85,8 @@ RotorHubLoads RotorLoadsFromSamples(const std::vector<BladeLoadSample>& samples,
   return out;
 }
 
-RotorHubLoads ElasticBladeHubLoads(const BladeSystem& system,
-                                   const QuasilinearizationReport& response, int blades,
-                                   int samples) {
+RotorHubLoads ElasticBladeHubLoads(const BladeSystem& system, const PeriodicResponse& response,
+                                   int blades, int samples) {
   RotorHubLoads none;
   none.blades = blades;
   const BladeOperator& op = system.blade_operator();
@@ -95,7 +94,7 @@ RotorHubLoads ElasticBladeHubLoads(const BladeSystem& system,
     none.note = "no air (Lock number 0): the coefficients by rho are undefined";
     return none;
   }
-  if (response.response.empty()) {
+  if (response.empty()) {
     none.note = "no periodic response";
     return none;
   }
@@ -144,10 +143,10 @@ RotorHubLoads ElasticBladeHubLoads(const BladeSystem& system,
 }
 
 RotorHubLoads RigidFlapHubLoads(const RigidFlap& system, const RotorProperties& rotor,
-                                const QuasilinearizationReport& response, int samples) {
+                                const PeriodicResponse& response, int samples) {
   RotorHubLoads none;
   none.blades = rotor.blades;
-  if (response.response.empty()) {
+  if (response.empty()) {
     none.note = "no periodic response";
     return none;
   }

@@ -6,7 +6,7 @@
 
 #include "blade/case_file.h"
 #include "core/constants.h"
-#include "solve/analysis.h"
+#include "analysis/analysis.h"
 
 namespace rotoraero {
 namespace {

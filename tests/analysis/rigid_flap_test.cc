@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include "analysis/case.h"
 #include "core/constants.h"
 #include "core/error.h"
 #include "solve/floquet.h"
@@ -124,6 +125,9 @@ TEST(RigidFlapTest, PeriodicResponseMatchesHarmonicBalance) {
   const RigidFlap blade(params);
   for (Integrator method : {Integrator::kAdams, Integrator::kRk4}) {
     QuasilinearizationOptions o;
+    o.method = SolutionMethod::kIntegrate;  // the paper's integration, no sampling
+    o.samples = 0;
+    o.predictive_stop = false;
     o.ode.method = method;
     o.ode.tolerance = 1e-10;
     o.ode.rk4_steps = 720;
@@ -187,7 +191,7 @@ TEST(RigidFlapTest, FromCaseAndValidation) {
   c.flight.mu = 0.25;
   RigidFlapControls controls;
   controls.theta0 = 0.12;
-  const RigidFlap blade(c, controls);
+  const RigidFlap blade(RigidFlapParametersOf(c, controls));
   EXPECT_EQ(blade.parameters().lock_number, 7.0);
   EXPECT_EQ(blade.parameters().flap_frequency, 1.04);
   EXPECT_EQ(blade.parameters().mu, 0.25);

@@ -1,7 +1,7 @@
 // The propagator method (the default) against the paper's Adams single pass on the same
 // linearization table (samples = 64, e_R = 1e-10) for both baselines, default basis: the
 // labelled exponents agree within 1e-6 per rev. The table itself differs from the
-// direct evaluation (samples = 0) by up to ~1e-5 at mu > 0 (tests/solve/analysis_test.cc,
+// direct evaluation (samples = 0) by up to ~1e-5 at mu > 0 (tests/analysis/analysis_test.cc,
 // docs/solvers.md "Accuracy of the propagator method").
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <string>
 
 #include "blade/case_file.h"
-#include "solve/analysis.h"
+#include "analysis/analysis.h"
 
 namespace rotoraero {
 namespace {

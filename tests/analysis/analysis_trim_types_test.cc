@@ -11,7 +11,7 @@
 #include "blade/case_file.h"
 #include "core/constants.h"
 #include "core/error.h"
-#include "solve/analysis.h"
+#include "analysis/analysis.h"
 
 namespace rotoraero {
 namespace {

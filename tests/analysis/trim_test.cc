@@ -1,4 +1,4 @@
-#include "solve/trim.h"
+#include "analysis/trim.h"
 
 #include <algorithm>
 #include <array>
@@ -265,7 +265,7 @@ TEST(RigidBladeTrimTest, AutomaticJacobianMatchesCentralDifferences) {
 }
 
 TEST(RigidBladeTrimTest, NonConvergenceIsReportedNotThrown) {
-  TrimOptions options;
+  TrimSolverOptions options;
   options.max_iterations = 1;
   const TrimResult t = TrimRigidBlade(Baseline(), 0.4, options);
   EXPECT_FALSE(t.converged);
@@ -288,7 +288,7 @@ TEST(RigidBladeTrimTest, RejectsInvalidInput) {
   EXPECT_THROW(TrimRigidBlade(rotor, 0.2), InputError);
   EXPECT_THROW(TrimRigidBlade(Baseline(), -0.1), InputError);
   EXPECT_THROW(TrimRigidBlade(Baseline(), 1.5), InputError);
-  TrimOptions options;
+  TrimSolverOptions options;
   options.tolerance = 0.0;
   EXPECT_THROW(TrimRigidBlade(Baseline(), 0.2, options), InputError);
   try {

@@ -1,0 +1,45 @@
+#include "aero/factory.h"
+
+#include <stdexcept>
+
+#include "aero/quasi_steady.h"
+
+namespace rotoraero {
+
+namespace {
+
+constexpr SectionModelType kTypes[] = {SectionModelType::kQuasiSteady};
+
+}  // namespace
+
+std::string SectionModelName(SectionModelType type) {
+  switch (type) {
+    case SectionModelType::kQuasiSteady:
+      return "quasi-steady";
+  }
+  throw std::invalid_argument("SectionModelName: unknown section model type");
+}
+
+std::optional<SectionModelType> SectionModelFromName(std::string_view name) {
+  for (SectionModelType t : kTypes)
+    if (SectionModelName(t) == name) return t;
+  return std::nullopt;
+}
+
+std::vector<std::string> SectionModelNames() {
+  std::vector<std::string> names;
+  for (SectionModelType t : kTypes) names.push_back(SectionModelName(t));
+  return names;
+}
+
+std::shared_ptr<const SectionModel> MakeSectionModel(const AeroOptions& options,
+                                                     const AirfoilCoefficients& airfoil) {
+  switch (options.model) {
+    case SectionModelType::kQuasiSteady:
+      return std::make_shared<QuasiSteadyAero>(airfoil.lift_slope, airfoil.drag_coefficient,
+                                               airfoil.moment_coefficient);
+  }
+  throw std::invalid_argument("MakeSectionModel: unknown section model type");
+}
+
+}  // namespace rotoraero

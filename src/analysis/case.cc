@@ -1,0 +1,58 @@
+#include "analysis/case.h"
+
+namespace rotoraero {
+
+QuasilinearizationOptions QuasilinearizationOptionsFrom(const SolutionOptions& solution) {
+  QuasilinearizationOptions options;
+  options.ode.method = solution.integrator;
+  options.ode.tolerance = solution.tolerance;
+  options.ode.rk4_steps = solution.rk4_steps;
+  options.floquet = solution.floquet;
+  options.tolerance = solution.ql_tolerance;
+  options.max_iterations = solution.ql_max_iterations;
+  options.samples = solution.samples;
+  options.method = solution.method;
+  options.predictive_stop = solution.method == SolutionMethod::kPropagator;
+  return options;
+}
+
+BladeSystemOptions SystemOptionsFrom(const SolutionOptions& o) {
+  BladeSystemOptions s;
+  s.jacobian = o.jacobian;
+  s.fd_step = o.fd_step;
+  return s;
+}
+
+BasisOptions BasisOptionsFrom(const SolutionOptions& o) {
+  return {.basis = o.basis, .modes = o.modes, .modes_per_dof = o.modes_per_dof,
+          .coordinates = o.coordinates};
+}
+
+TrimSolverOptions TrimSolverOptionsFrom(const TrimOptions& o) {
+  return {.tolerance = o.tolerance, .max_iterations = o.max_iterations};
+}
+
+Structure BuildStructure(const Case& c) { return BuildStructure(c.blade, c.solution.gauss_points); }
+
+std::unique_ptr<BladeSystem> MakeBladeSystem(const Case& c, const Structure& s,
+                                             const OperatingPoint& point,
+                                             const BladeSystemOptions& options,
+                                             std::vector<Mode>* chosen) {
+  return MakeBladeSystem(s, c.rotor, c.aero, BasisOptionsFrom(c.solution), point, options,
+                         chosen);
+}
+
+RigidFlapParameters RigidFlapParametersOf(const Case& c, const RigidFlapControls& controls) {
+  RigidFlapParameters p;
+  p.lock_number = c.model.lock_number;
+  p.flap_frequency = c.model.flap_frequency;
+  p.mu = c.flight.mu;
+  p.theta0 = controls.theta0;
+  p.theta1c = controls.theta1c;
+  p.theta1s = controls.theta1s;
+  p.twist = controls.twist;
+  p.inflow = controls.inflow;
+  return p;
+}
+
+}  // namespace rotoraero
