@@ -22,7 +22,7 @@
 #include "io/table_writer.h"
 #include "io/sweep_spec.h"
 #include "model/blade_system.h"
-#include "solve/analysis.h"
+#include "analysis/analysis.h"
 #include "study/case_check.h"
 #include "study/convergence.h"
 #include "study/paper.h"

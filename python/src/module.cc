@@ -27,7 +27,7 @@
 #include "io/modes_report.h"
 #include "io/sweep_spec.h"
 #include "io/table_writer.h"
-#include "solve/analysis.h"
+#include "analysis/analysis.h"
 #include "study/case_check.h"
 #include "study/sweep.h"
 #include "study/sweep_output.h"
