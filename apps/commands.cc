@@ -10,19 +10,19 @@
 
 #include <fmt/format.h>
 
-#include "blade/case_file.h"
 #include "core/constants.h"
 #include "core/error.h"
 #include "fem/modes.h"
 #include "fem/structure.h"
 #include "io/analysis_report.h"
+#include "io/case_reader.h"
 #include "io/modes_report.h"
 #include "io/progress.h"
-#include "solve/quasilinearization.h"
-#include "io/table_writer.h"
 #include "io/sweep_spec.h"
+#include "io/table_writer.h"
 #include "model/blade_system.h"
 #include "solve/analysis.h"
+#include "solve/quasilinearization.h"
 #include "study/case_check.h"
 #include "study/convergence.h"
 #include "study/paper.h"

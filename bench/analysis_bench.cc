@@ -4,7 +4,7 @@
 // from the target frequencies (done once per blade in a sweep).
 #include <benchmark/benchmark.h>
 
-#include "blade/case_file.h"
+#include "io/case_reader.h"
 #include "solve/analysis.h"
 
 namespace rotoraero {

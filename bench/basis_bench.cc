@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "blade/case_file.h"
+#include "io/case_reader.h"
 #include "solve/analysis.h"
 
 namespace rotoraero {

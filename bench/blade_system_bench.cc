@@ -2,7 +2,7 @@
 // (6 coupled modes, stiff in-plane baseline, mu = 0.3).
 #include <benchmark/benchmark.h>
 
-#include "blade/case_file.h"
+#include "io/case_reader.h"
 #include "model/blade_system.h"
 
 namespace rotoraero {

@@ -5,7 +5,7 @@
 // (Table 1), and hover (constant coefficients: the first homotopy only).
 #include <benchmark/benchmark.h>
 
-#include "blade/case_file.h"
+#include "io/case_reader.h"
 #include "solve/analysis.h"
 
 namespace rotoraero {

@@ -9,7 +9,7 @@
 // The whole-process and `paper` rows: scripts/bench-cli.sh.
 #include <benchmark/benchmark.h>
 
-#include "blade/case_file.h"
+#include "io/case_reader.h"
 #include "solve/analysis.h"
 #include "study/sweep.h"
 

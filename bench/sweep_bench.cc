@@ -3,7 +3,7 @@
 // structures), as `rotoraero sweep` runs it. Reported as the `points_per_s` counter.
 #include <benchmark/benchmark.h>
 
-#include "blade/case_file.h"
+#include "io/case_reader.h"
 #include "study/sweep.h"
 
 namespace rotoraero {

@@ -31,7 +31,7 @@ rotoraero_link(fem rotoraero::blade)
 rotoraero_link(aero rotoraero::core)
 rotoraero_link(model rotoraero::fem rotoraero::aero)
 rotoraero_link(solve rotoraero::model SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared Threads::Threads)
-rotoraero_link(io rotoraero::solve nlohmann_json::nlohmann_json)
+rotoraero_link(io rotoraero::solve nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 rotoraero_link(study rotoraero::io)
 
 # The paper's baseline case files, compiled into `rotoraero paper` so it runs from any

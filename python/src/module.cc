@@ -17,13 +17,13 @@
 
 #include <fmt/format.h>
 
-#include "blade/case_file.h"
 #include "core/constants.h"
 #include "core/error.h"
 #include "core/phase_timer.h"
 #include "fem/modes.h"
 #include "fem/structure.h"
 #include "io/analysis_report.h"
+#include "io/case_reader.h"
 #include "io/modes_report.h"
 #include "io/sweep_spec.h"
 #include "io/table_writer.h"

@@ -1,7 +1,7 @@
 // Parameter sweeps from the command line: `--mu 0:0.5:0.05` and
 // `--vary blade.x_I=-0.05,0,0.05` (repeatable), expanded into the Cartesian product of
 // all varied parameters. Keys are not checked here: each point becomes "key=value"
-// overrides (blade/case_file.h), which the case layer validates.
+// overrides (io/case_overrides.h), which the case layer validates.
 #pragma once
 
 #include <cstddef>

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "blade/case.h"
-#include "blade/case_file.h"
 #include "fem/structure.h"
+#include "io/case_reader.h"
 
 namespace rotoraero {
 

@@ -48,7 +48,7 @@ SweepAxis ConvergenceBases(const Case& c) {
     throw InputError(c.source, "solution.coordinates",
                      "--convergence grows a modal basis: it needs \"modal\" coordinates, got "
                      "\"nodal\"");
-  // The mesh's limits (blade/case_file.cc): 6 coupled modes, 2 per degree of freedom,
+  // The mesh's limits (io/case_schema.h): 6 coupled modes, 2 per degree of freedom,
   // per element.
   const int elements = static_cast<int>(c.blade.nodes.size()) - 1;
   SweepAxis axis;

@@ -9,9 +9,9 @@
 
 #include <fmt/format.h>
 
-#include "blade/case_file.h"
 #include "core/constants.h"
 #include "core/error.h"
+#include "io/case_reader.h"
 #include "io/plot.h"
 #include "io/table_writer.h"
 #include "study/baseline_cases.h"

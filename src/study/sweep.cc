@@ -13,9 +13,9 @@
 
 #include <fmt/format.h>
 
-#include "blade/case_file.h"
 #include "core/error.h"
 #include "fem/structure.h"
+#include "io/case_reader.h"
 
 namespace rotoraero {
 

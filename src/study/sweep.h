@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "blade/case.h"
-#include "blade/case_file.h"
 #include "fem/structure.h"
+#include "io/case_reader.h"
 #include "io/sweep_spec.h"
 #include "solve/analysis.h"
 

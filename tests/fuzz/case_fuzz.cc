@@ -1,4 +1,4 @@
-// libFuzzer target for the case reader and the override parser (blade/case_file.h),
+// libFuzzer target for the case reader and the override parser (io/case_reader.h),
 // and the finite-element model a valid case builds (fem/); the input format is in
 // case_input.h. Every input must end in a Case or an InputError: any other exception
 // escapes and aborts (a finding), as does an assertion, a sanitizer report or a

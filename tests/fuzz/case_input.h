@@ -10,9 +10,9 @@
 #include <string_view>
 #include <vector>
 
-#include "blade/case_file.h"
 #include "fem/modes.h"
 #include "fem/structure.h"
+#include "io/case_reader.h"
 
 namespace rotoraero {
 

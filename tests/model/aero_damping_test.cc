@@ -29,8 +29,8 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "blade/case_file.h"
 #include "core/constants.h"
+#include "io/case_reader.h"
 #include "model/blade_system.h"
 
 namespace rotoraero {

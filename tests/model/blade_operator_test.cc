@@ -5,11 +5,11 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "blade/case_file.h"
 #include "core/constants.h"
 #include "core/error.h"
 #include "fem/linear_operator.h"
 #include "fem/modes.h"
+#include "io/case_reader.h"
 #include "model/blade_system.h"
 
 namespace rotoraero {

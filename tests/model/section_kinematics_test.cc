@@ -8,9 +8,9 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "blade/case_file.h"
 #include "core/constants.h"
 #include "fem/structure.h"
+#include "io/case_reader.h"
 #include "model/blade_operator.h"
 
 namespace rotoraero {

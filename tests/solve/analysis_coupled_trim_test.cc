@@ -4,8 +4,8 @@
 // ctest-labels: slow
 #include <gtest/gtest.h>
 
-#include "blade/case_file.h"
 #include "core/constants.h"
+#include "io/case_reader.h"
 #include "solve/analysis.h"
 
 namespace rotoraero {

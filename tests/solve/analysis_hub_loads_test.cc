@@ -6,9 +6,9 @@
 
 #include <cmath>
 
-#include "blade/case_file.h"
-#include "core/error.h"
 #include "core/constants.h"
+#include "core/error.h"
+#include "io/case_reader.h"
 #include "solve/analysis.h"
 #include "solve/hub_loads.h"
 

@@ -8,9 +8,9 @@
 #include <complex>
 
 #include "aero/inflow.h"
-#include "blade/case_file.h"
 #include "core/constants.h"
 #include "core/error.h"
+#include "io/case_reader.h"
 #include "solve/analysis.h"
 
 namespace rotoraero {

@@ -13,9 +13,9 @@
 #include <map>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "blade/case_file.h"
 #include "core/constants.h"
 #include "io/analysis_report.h"
+#include "io/case_reader.h"
 #include "model/blade_system.h"
 #include "model/textbook.h"
 #include "solve/analysis.h"

@@ -8,7 +8,7 @@
 #include <map>
 #include <string>
 
-#include "blade/case_file.h"
+#include "io/case_reader.h"
 #include "solve/analysis.h"
 
 namespace rotoraero {

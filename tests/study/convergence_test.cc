@@ -11,8 +11,8 @@
 #include <memory>
 #include <sys/wait.h>
 
-#include "blade/case_file.h"
 #include "core/error.h"
+#include "io/case_reader.h"
 
 namespace rotoraero {
 namespace {

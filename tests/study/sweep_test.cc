@@ -15,8 +15,8 @@
 
 #include <unistd.h>
 
-#include "blade/case_file.h"
 #include "core/error.h"
+#include "io/case_reader.h"
 #include "study/sweep_output.h"
 
 namespace rotoraero {

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "blade/case_file.h"
+#include "io/case_reader.h"
 #include "study/sweep.h"
 #include "study/sweep_output.h"
 

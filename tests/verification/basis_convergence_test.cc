@@ -10,7 +10,7 @@
 #include <cmath>
 #include <string>
 
-#include "blade/case_file.h"
+#include "io/case_reader.h"
 #include "solve/analysis.h"
 
 namespace rotoraero {

@@ -1,4 +1,4 @@
-#include "blade/case_file.h"
+#include "io/case_reader.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

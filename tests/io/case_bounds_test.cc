@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "blade/case_file.h"
 #include "core/error.h"
+#include "io/case_reader.h"
 
 namespace rotoraero {
 namespace {
