@@ -1,4 +1,6 @@
-// Reading and validating TOML case files (format: docs/case-file.md).
+// Reading TOML case files into a Case (format: docs/case-file.md): the keys of the case
+// schema (io/case_schema.h), the overrides of io/case_overrides.h, the validation of
+// io/case_validation.h.
 #pragma once
 
 #include <functional>
@@ -11,7 +13,7 @@
 namespace rotoraero {
 
 // A check of a validated case beyond its ranges, by a later layer (e.g. that its
-// frequency targets can be reached, apps/commands.cc): it throws InputError with an
+// frequency targets can be reached, study/case_check.h): it throws InputError with an
 // empty `where` and the dotted key to blame, and LoadCase reports it at that key's file
 // and line (or --set), as its own errors.
 using CaseCheck = std::function<void(const Case&)>;
@@ -28,10 +30,5 @@ Case LoadCase(const std::string& path, const std::vector<std::string>& overrides
 // default case name (its stem).
 Case ParseCase(std::string_view toml_text, const std::string& source_name,
                const std::vector<std::string>& overrides = {}, const CaseCheck& check = nullptr);
-
-// Checks ranges and consistency of an already-built Case; throws InputError. It cannot
-// tell a stiffness left at its default from one given as 0, so the "given or targeted"
-// rule of the case file is checked by ParseCase only.
-void ValidateCase(const Case& c);
 
 }  // namespace rotoraero

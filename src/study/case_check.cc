@@ -7,6 +7,7 @@
 #include "core/constants.h"
 #include "core/error.h"
 #include "fem/modes.h"
+#include "io/case_schema.h"
 #include "model/blade_system.h"
 
 namespace rotoraero {
@@ -119,11 +120,12 @@ std::string SizeWarning(const Case& c, const Structure& s) {
 }
 
 void CheckAnalysisMu(const Case& c, double mu, const std::string& option) {
-  const double hi = c.trim.type == TrimType::kFixed ? 3.0 : 1.0;
-  if (!(mu >= 0.0 && mu <= hi))
-    throw InputError(fmt::format("{} {}: must be in [0, {}] (up to 3 with trim.type = "
+  // The range of flight.mu for the case's trim type (io/case_schema.h).
+  const Range& range = *FindCaseKey("flight.mu")->RangeFor(c);
+  if (!range.Contains(mu))
+    throw InputError(fmt::format("{} {}: must be {} (up to 3 with trim.type = "
                                  "\"fixed\": no trim exists beyond 1)",
-                                 option, mu, hi));
+                                 option, mu, range.Text()));
 }
 
 }  // namespace rotoraero

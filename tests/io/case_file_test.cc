@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "io/case_validation.h"
 
 namespace rotoraero {
 namespace {
