@@ -4,8 +4,8 @@
 // from the target frequencies (done once per blade in a sweep).
 #include <benchmark/benchmark.h>
 
-#include "blade/case_file.h"
 #include "analysis/analysis.h"
+#include "io/case_reader.h"
 
 namespace rotoraero {
 namespace {

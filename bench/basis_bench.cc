@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "blade/case_file.h"
 #include "analysis/analysis.h"
+#include "io/case_reader.h"
 
 namespace rotoraero {
 namespace {

@@ -5,8 +5,8 @@
 // (Table 1), and hover (constant coefficients: the first homotopy only).
 #include <benchmark/benchmark.h>
 
-#include "blade/case_file.h"
 #include "analysis/analysis.h"
+#include "io/case_reader.h"
 
 namespace rotoraero {
 namespace {

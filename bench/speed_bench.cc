@@ -9,8 +9,8 @@
 // The whole-process and `paper` rows: scripts/bench-cli.sh.
 #include <benchmark/benchmark.h>
 
-#include "blade/case_file.h"
 #include "analysis/analysis.h"
+#include "io/case_reader.h"
 #include "study/sweep.h"
 
 namespace rotoraero {

@@ -7,8 +7,9 @@
 #include <string>
 
 #include "analysis/case.h"
-#include "blade/case_file.h"
+#include "io/case_reader.h"
 #include "fem/structure.h"
+#include "io/case_reader.h"
 
 namespace rotoraero {
 

@@ -11,8 +11,9 @@
 #include <vector>
 
 #include "analysis/case.h"
-#include "blade/case_file.h"
+#include "io/case_reader.h"
 #include "fem/structure.h"
+#include "io/case_reader.h"
 #include "io/sweep_spec.h"
 #include "analysis/analysis.h"
 

@@ -4,9 +4,9 @@
 // ctest-labels: slow
 #include <gtest/gtest.h>
 
-#include "blade/case_file.h"
 #include "core/constants.h"
 #include "analysis/analysis.h"
+#include "io/case_reader.h"
 
 namespace rotoraero {
 namespace {

@@ -6,10 +6,10 @@
 
 #include <cmath>
 
-#include "blade/case_file.h"
-#include "core/error.h"
 #include "core/constants.h"
 #include "analysis/analysis.h"
+#include "core/error.h"
+#include "io/case_reader.h"
 #include "model/hub_loads.h"
 
 namespace rotoraero {

@@ -6,10 +6,10 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "blade/case_file.h"
 #include "core/constants.h"
 #include "core/error.h"
 #include "analysis/analysis.h"
+#include "io/case_reader.h"
 
 namespace rotoraero {
 namespace {

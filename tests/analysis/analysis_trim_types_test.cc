@@ -8,10 +8,10 @@
 #include <complex>
 
 #include "aero/inflow.h"
-#include "blade/case_file.h"
 #include "core/constants.h"
 #include "core/error.h"
 #include "analysis/analysis.h"
+#include "io/case_reader.h"
 
 namespace rotoraero {
 namespace {

@@ -8,8 +8,8 @@
 #include <map>
 #include <string>
 
-#include "blade/case_file.h"
 #include "analysis/analysis.h"
+#include "io/case_reader.h"
 
 namespace rotoraero {
 namespace {

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <string>
 
-#include "blade/case_file.h"
 #include "analysis/analysis.h"
+#include "io/case_reader.h"
 
 namespace rotoraero {
 namespace {

@@ -1,4 +1,4 @@
-#include "blade/case_file.h"
+#include "io/case_reader.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "io/case_validation.h"
 
 namespace rotoraero {
 namespace {
