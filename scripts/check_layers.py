@@ -25,12 +25,7 @@ ALLOWED = {
 }
 ALLOWED["apps"] = set(ALLOWED) | {"apps"}
 
-# Files whose layer is not their folder's: the case reader is input and output (io);
-# issue 13, section 2 moves it to src/io/ (then these lines go).
-FILE_LAYER = {
-    "blade/case_file.h": "io",
-    "blade/case_file.cc": "io",
-}
+FILE_LAYER = {}
 
 # Test-only folders of tests/: the layers they may include.
 TEST_FOLDERS = {
@@ -44,7 +39,7 @@ TEST_FOLDERS = {
 # Includes of tests/ folders (not layers) that a test may use.
 TEST_INCLUDES = {"problems", "support", "fuzz"}
 # Tests read the shipped case files with the case reader (fixtures), whatever their layer.
-TEST_FIXTURES = {"blade/case_file.h"}
+TEST_FIXTURES = {"io/case_reader.h"}
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([A-Za-z0-9_]+)/([^"]+)"')
 

@@ -5,17 +5,8 @@
 # A dependency is PUBLIC when the layer's headers include it, PRIVATE otherwise.
 set(ROTORAERO_LAYERS core system blade fem aero model solve analysis io study)
 
-# The case reader (src/blade/case_file.*) is input and output: it belongs to io
-# (issue 13, section 2 moves it to src/io/).
-set(_io_extra ${CMAKE_CURRENT_SOURCE_DIR}/blade/case_file.cc)
-
 foreach(_layer ${ROTORAERO_LAYERS})
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${_layer}/*.cc)
-  if(_layer STREQUAL "blade")
-    list(REMOVE_ITEM _srcs ${_io_extra})
-  elseif(_layer STREQUAL "io")
-    list(APPEND _srcs ${_io_extra})
-  endif()
   add_library(rotoraero_${_layer} STATIC ${_srcs})
   target_include_directories(rotoraero_${_layer} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   add_library(rotoraero::${_layer} ALIAS rotoraero_${_layer})

@@ -4,8 +4,7 @@
 #
 # A test of a layer (tests/<layer>/) links that layer's library and the layers it
 # includes (scripts/check_layers.py checks that they are the layer's own dependencies;
-# tests may read the shipped case files with the case reader, blade/case_file.h, part of
-# io); tests/problems/ is the test problems' library; the other tests (apps,
+# tests may read the shipped case files with the case reader, io/case_reader.h); tests/problems/ is the test problems' library; the other tests (apps,
 # verification) link study.
 include(GoogleTest)
 add_subdirectory(problems)
@@ -23,7 +22,7 @@ foreach(_t ${_tests})
   file(STRINGS ${_t} _includes REGEX "^#include \"[a-z_]+/")
   foreach(_inc ${_includes})
     string(REGEX REPLACE "^#include \"([a-z_]+)/.*" "\\1" _incdir "${_inc}")
-    if(_inc MATCHES "blade/case_file.h" OR _incdir STREQUAL "fuzz")
+    if(_incdir STREQUAL "fuzz")
       list(APPEND _libs rotoraero::io)
     elseif(_incdir STREQUAL "problems")
       list(APPEND _libs rotoraero::problems)
