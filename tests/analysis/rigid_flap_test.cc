@@ -199,7 +199,7 @@ TEST(RigidFlapTest, FromCaseAndValidation) {
   EXPECT_EQ(blade.Modes().labels, std::vector<std::string>{"flap1"});
   EXPECT_EQ(blade.Modes().frequencies[0], 1.04);
   c.model.lock_number = -1.0;
-  EXPECT_THROW(RigidFlap{c}, InputError);
+  EXPECT_THROW(RigidFlap{RigidFlapParametersOf(c)}, InputError);
 }
 
 }  // namespace

@@ -29,8 +29,7 @@ Blade MakeBlade(Coordinates coordinates, JacobianMethod jacobian) {
   blade.x_I = Distribution(0.05);
   blade.x_A = Distribution(-0.05);
   blade.twist_deg = Distribution({0.0, 1.0}, {0.0, -8.0});
-  Blade b;
-  b.s = BuildStructure(blade, 5);
+  Blade b{BuildStructure(blade, 5), nullptr};
   const OperatingPoint op{.theta0 = 8.0 * kDegToRad, .theta1c = 1.0 * kDegToRad,
                           .theta1s = -3.0 * kDegToRad, .mu = 0.3, .lambda = 0.02};
   BladeSystemOptions o;
@@ -45,8 +44,13 @@ TEST(ModelJacobianTest, ElasticBladeAutomaticDifferentiation) {
     const Blade b = MakeBlade(coordinates, JacobianMethod::kAutomatic);
     const JacobianCheckResult r =
         CheckJacobians(*b.sys, JacobianCheckPoints(b.sys->size(), 3, 0.01));
-    // Exact Jacobians: the difference is the central differences' own error.
-    EXPECT_LT(r.max_relative_error, 1e-7) << r.dFdq_error << " " << r.dFdqdot_error;
+    // Exact Jacobians: the difference is the central differences' own error. dF/dq' has
+    // entries O(1) while in nodal coordinates F carries the stiff degrees of freedom's
+    // large accelerations, so its differences have the round-off eps |F| / h ~ 1e-6
+    // (measured 1.1e-6; dF/dq, with entries as large as F / q, 5e-13).
+    EXPECT_LT(r.dFdq_error, 1e-7) << r.dFdq_error;
+    EXPECT_LT(r.dFdqdot_error, coordinates == Coordinates::kModal ? 1e-7 : 1e-5)
+        << r.dFdqdot_error;
   }
 }
 
