@@ -157,6 +157,11 @@ constexpr const char* kGivenOrTargeted =
 constexpr const char* kReachable =
     "reachable ([checks that need the model](#checks-that-need-the-model))";
 
+// Every key, in the order of blade/case.h. A new key is one Row here: its dotted key and
+// member, then what it has of unit, range, doc and notes; the reader, --set, the range
+// check and the suggestions follow, and scripts/update-case-doc.sh writes its line in
+// docs/case-file.md (a new section also needs its heading and keys block there). A rule
+// between keys goes to io/case_validation.cc.
 std::vector<CaseKey> MakeCaseKeys() {
   return {
       // [case]
