@@ -22,7 +22,7 @@ void BM_Floquet(benchmark::State& state, FloquetAlgorithm algorithm, Integrator 
   for (auto _ : state) {
     const FloquetResult r = ComputeFloquet(
         [&](double psi, Eigen::MatrixXd* B) { system.Matrix(psi, B); }, system.size(), options);
-    if (!r.success) state.SkipWithError(r.message.c_str());
+    if (!r.converged()) state.SkipWithError(r.message.c_str());
     evaluations = r.rhs_evaluations;
     benchmark::DoNotOptimize(r.transition.data());
   }

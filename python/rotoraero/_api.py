@@ -200,6 +200,8 @@ class Trim:
         self.inflow: float = core.inflow
         self.iterations: int = core.iterations
         self.converged: bool = core.converged
+        self.termination: str = core.termination
+        self.reason: str = core.reason
         self.message: str = core.message
         self.residuals: np.ndarray = np.asarray(core.residuals)
         self.residual_history: np.ndarray = np.asarray(core.residual_history)
@@ -246,6 +248,8 @@ class Analysis:
         self.mu: float = core.mu
         self.ok: bool = core.ok
         self.failure: str = core.failure
+        self.termination: str = core.termination
+        self.reason: str = core.reason
         self.modes: list[_core.IdentifiedMode] = list(core.modes)
         self.labels: list[str] = [m.label for m in self.modes]
         self.exponents = np.array([complex(m.zeta, m.omega) for m in self.modes],

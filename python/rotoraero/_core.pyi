@@ -44,6 +44,8 @@ class TrimResult:
     inflow: float
     iterations: int
     converged: bool
+    termination: str  # "converged", "not_converged" or "failed"
+    reason: str  # "none", "iteration_limit", "stalled", "singular_matrix", ...
     residuals: np.ndarray
     residual_history: np.ndarray
     message: str
@@ -83,6 +85,8 @@ class Analysis:
     ok: bool
     failure: str
     trim: TrimResult
+    termination: str  # of the failed stage (trim, else response)
+    reason: str
     modes: list[IdentifiedMode]
     psi_deg: np.ndarray
     tip_flap: np.ndarray

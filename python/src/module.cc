@@ -162,6 +162,7 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "rotoraero's C++ core (use the rotoraero package, not this module)";
 
   // InputError: .where ("file:line", "--set" or ""), .key ("blade.x_I" or ""), .message.
+  // FileError: OSError; UsageError: ValueError.
   static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
@@ -172,6 +173,10 @@ PYBIND11_MODULE(_core, m) {
       err.attr("key") = e.key();
       err.attr("message") = e.message();
       PyErr_SetObject(input_error.ptr(), err.ptr());
+    } catch (const FileError& e) {  // core/error.h: a file-system failure
+      PyErr_SetString(PyExc_OSError, e.what());
+    } catch (const UsageError& e) {  // a call against the C++ API's contract
+      PyErr_SetString(PyExc_ValueError, e.what());
     }
   });
 
@@ -242,7 +247,11 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("alpha_R", &TrimResult::alpha_R)
       .def_readonly("inflow", &TrimResult::lambda)
       .def_readonly("iterations", &TrimResult::iterations)
-      .def_readonly("converged", &TrimResult::converged)
+      .def_property_readonly("converged", [](const TrimResult& t) { return t.converged(); })
+      .def_property_readonly(
+          "termination", [](const TrimResult& t) { return std::string(TerminationName(t.termination)); })
+      .def_property_readonly(
+          "reason", [](const TrimResult& t) { return std::string(ReasonName(t.reason)); })
       .def_property_readonly("residuals",
                              [](const TrimResult& t) { return Eigen::VectorXd(t.residuals); })
       .def_property_readonly("residual_history",
@@ -307,6 +316,11 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("mu", [](const PyAnalysis& a) { return a.r->mu; })
       .def_property_readonly("ok", [](const PyAnalysis& a) { return a.r->ok(); })
       .def_property_readonly("failure", [](const PyAnalysis& a) { return a.r->failure; })
+      .def_property_readonly(
+          "termination",
+          [](const PyAnalysis& a) { return std::string(TerminationName(a.r->status().termination)); })
+      .def_property_readonly(
+          "reason", [](const PyAnalysis& a) { return std::string(ReasonName(a.r->status().reason)); })
       .def_property_readonly("trim", [](const PyAnalysis& a) { return a.r->trim; })
       .def_property_readonly("modes", [](const PyAnalysis& a) { return a.r->modes; })
       .def_property_readonly("psi_deg", [](const PyAnalysis& a) { return Array(a.r->tip.psi_deg); })
@@ -318,7 +332,7 @@ PYBIND11_MODULE(_core, m) {
                              [](const PyAnalysis& a) { return a.r->trace.sum_exponents; })
       .def_property_readonly("trace_mean", [](const PyAnalysis& a) { return a.r->trace.mean_trace; })
       .def_property_readonly("response_converged",
-                             [](const PyAnalysis& a) { return a.r->response.converged; })
+                             [](const PyAnalysis& a) { return a.r->response.converged(); })
       .def_property_readonly("response_message",
                              [](const PyAnalysis& a) { return a.r->response.message; })
       .def_property_readonly("history",

@@ -1,11 +1,16 @@
-// Error types shared by every layer of rotoraero.
+// Error types shared by every layer of rotoraero (the CLI's exit status for each:
+// docs/user-guide.md, "Exit status").
 //
 // - InputError: bad user input found at validation time (case file, command line).
 //   The CLI prints what() on one line and exits with status 2, writing nothing. A
 //   numerical failure of a model built from valid input (e.g. an eigenproblem that
 //   loses definiteness) is reported the same way, naming the keys to change.
-// - ROTORAERO_ASSERT: programming errors (aborts).
-// - Non-convergence is not an exception: solvers return a report (see solve/).
+// - FileError: a file-system failure (an output directory that cannot be created, a
+//   file that cannot be written); exit status 4, no file half-written.
+// - UsageError: a library function called against its contract (wrong sizes, an
+//   argument out of its documented domain): a bug of the caller; exit status 3.
+// - ROTORAERO_ASSERT: internal invariants (aborts).
+// - Non-convergence is not an exception: solvers return a summary (core/solver_summary.h).
 #pragma once
 
 #include <cstdio>
@@ -41,6 +46,22 @@ class InputError : public std::runtime_error {
   std::string where_;
   std::string key_;
   std::string message_;
+};
+
+class FileError : public std::runtime_error {
+ public:
+  // `where` names the path (or the option and path, "--output 'out'").
+  FileError(const std::string& where, const std::string& message)
+      : std::runtime_error(where.empty() ? message : where + ": " + message), where_(where) {}
+  const std::string& where() const { return where_; }
+
+ private:
+  std::string where_;
+};
+
+class UsageError : public std::logic_error {
+ public:
+  explicit UsageError(const std::string& message) : std::logic_error(message) {}
 };
 
 [[noreturn]] inline void AssertFail(const char* expr, const char* file, int line) {

@@ -22,26 +22,34 @@ std::string Cell(double v, int width, int decimals) {
 
 constexpr const char* kNotAResult = "last iterate, NOT A RESULT";
 
+// The "termination" and "reason" fields of a solver's JSON (core/solver_summary.h).
+void PutTermination(const SolverSummary& s, nlohmann::json* j) {
+  (*j)["termination"] = std::string(TerminationName(s.termination));
+  (*j)["reason"] = std::string(ReasonName(s.reason));
+}
+
 }  // namespace
 
 nlohmann::json TrimJson(double mu, const TrimResult& t) {
-  return {{"mu", mu},
-          {"theta0_deg", t.theta0 * kRadToDeg},
-          {"theta1c_deg", t.theta1c * kRadToDeg},
-          {"theta1s_deg", t.theta1s * kRadToDeg},
-          {"alpha_deg", t.alpha_R * kRadToDeg},
-          {"lambda", t.lambda},
-          {"iterations", t.iterations},
-          {"converged", t.converged},
-          {"residual", t.residuals.cwiseAbs().maxCoeff()},
-          {"residual_history", t.residual_history},
-          {"message", t.message}};
+  nlohmann::json j = {{"mu", mu},
+            {"theta0_deg", t.theta0 * kRadToDeg},
+            {"theta1c_deg", t.theta1c * kRadToDeg},
+            {"theta1s_deg", t.theta1s * kRadToDeg},
+            {"alpha_deg", t.alpha_R * kRadToDeg},
+            {"lambda", t.lambda},
+            {"iterations", t.iterations},
+            {"converged", t.converged()},
+            {"residual", t.residuals.cwiseAbs().maxCoeff()},
+            {"residual_history", t.residual_history},
+            {"message", t.message}};
+  PutTermination(t, &j);
+  return j;
 }
 
 std::string TrimTable(const std::string& case_name, double mu, const TrimResult& t,
                       const std::string& title) {
   std::string s = fmt::format("{} of '{}' at mu = {}{}\n\n", title, case_name, mu,
-                              t.converged ? "" : fmt::format(" ({})", kNotAResult));
+                              t.converged() ? "" : fmt::format(" ({})", kNotAResult));
   s += fmt::format("  collective  theta0   {} deg\n", Cell(t.theta0 * kRadToDeg, 10, 4));
   s += fmt::format("  cyclic      theta1c  {} deg\n", Cell(t.theta1c * kRadToDeg, 10, 4));
   s += fmt::format("  cyclic      theta1s  {} deg\n", Cell(t.theta1s * kRadToDeg, 10, 4));
@@ -49,9 +57,9 @@ std::string TrimTable(const std::string& case_name, double mu, const TrimResult&
                    Cell(t.alpha_R * kRadToDeg, 10, 4));
   s += fmt::format("  inflow      lambda   {}\n", Cell(t.lambda, 10, 6));
   s += fmt::format("\n  {} after {} Newton iterations, max |residual| = {:.2e}\n",
-                   t.converged ? "converged" : "NOT CONVERGED", t.iterations,
+                   t.converged() ? "converged" : "NOT CONVERGED", t.iterations,
                    t.residuals.cwiseAbs().maxCoeff());
-  if (!t.converged) s += "  " + t.message + "\n";
+  if (!t.converged()) s += "  " + t.message + "\n";
   return s;
 }
 
@@ -124,7 +132,7 @@ std::string HubLoadsTable(const AnalysisResult& r) {
     s += fmt::format("  {:<6} {:>13.6e} {:>13} {:>15.6e}\n", name, mean,
                      has_trim ? fmt::format("{:.6e}", trim) : std::string("-"), vib);
   };
-  const bool t = r.trim.converged;
+  const bool t = r.trim.converged();
   row("C_T", h.mean.CT, r.trim.hub.thrust, t, h.vibratory.CT);
   row("C_H", h.mean.CH, r.trim.hub.h_force, t, h.vibratory.CH);
   row("C_Y", h.mean.CY, 0.0, false, h.vibratory.CY);
@@ -142,12 +150,13 @@ nlohmann::json AnalysisJson(const std::string& case_name, const AnalysisResult& 
   j["trim"]["hub_loads"] = HubLoadsJson(r.hub_loads);
   if (!r.rigid_trim.residual_history.empty())
     j["trim"]["rigid_trim"] = TrimJson(r.mu, r.rigid_trim);
-  j["response"] = {{"converged", r.response.converged},
+  j["response"] = {{"converged", r.response.converged()},
                    {"iterations", r.response.iterations()},
                    {"message", r.response.message},
                    {"psi_deg", r.tip.psi_deg},
                    {"tip", {{"flap", r.tip.flap}, {"lag", r.tip.lag},
                             {"torsion_deg", r.tip.torsion_deg}}}};
+  PutTermination(r.response, &j["response"]);
   bool stable = r.ok() && !r.modes.empty();  // a failed run's last iterate is no verdict
   for (const auto& m : r.modes) stable = stable && m.zeta < 0.0;
   auto number = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
@@ -171,6 +180,7 @@ nlohmann::json AnalysisJson(const std::string& case_name, const AnalysisResult& 
   }
   j["history"] = h;
   j["ok"] = r.ok();
+  PutTermination(r.status(), &j);
   if (!r.failure.empty()) j["failure"] = r.failure;
   return j;
 }
@@ -200,11 +210,11 @@ std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r)
   }
   s += TrimTable(case_name, r.mu, r.trim,
                  r.trim_type == TrimType::kFixed ? "Fixed controls" : "Trim");
-  if (!r.trim.converged) return s;
+  if (!r.trim.converged()) return s;
   s += fmt::format("\nPeriodic response: {} in {} quasilinearization iterations\n",
-                   r.response.converged ? "converged" : "NOT CONVERGED",
+                   r.response.converged() ? "converged" : "NOT CONVERGED",
                    r.response.iterations());
-  if (!r.response.converged) s += "  " + r.response.message + "\n";
+  if (!r.response.converged()) s += "  " + r.response.message + "\n";
   s += fmt::format("  {:>4} {:>14} {:>14} {:>10}\n", "iter", "change", "func. evals", "seconds");
   for (const auto& it : r.response.history)
     s += fmt::format("  {:>4} {:>14.3e} {:>14} {:>10.3f}\n", it.iteration, it.response_change,
@@ -216,13 +226,13 @@ std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r)
       tmax = std::max(tmax, t);
     }
     s += fmt::format("  tip torsion between {} and {} deg{}\n", Cell(tmin, 0, 4), Cell(tmax, 0, 4),
-                     r.response.converged ? "" : fmt::format(" ({})", kNotAResult));
+                     r.response.converged() ? "" : fmt::format(" ({})", kNotAResult));
   }
   s += fmt::format(
       "\nFloquet characteristic exponents (per rev; stable if real part < 0, neutral within "
       "1e-6;\nbranch: share of the dominant harmonic of the periodic eigenvector, 1 with "
       "constant coefficients){}\n",
-      r.response.converged ? "" : fmt::format(" ({})", kNotAResult));
+      r.response.converged() ? "" : fmt::format(" ({})", kNotAResult));
   s += fmt::format("  {:<10} {:>12} {:>12} {:>7}\n", "mode", "real", "imag", "branch");
   auto line = [](std::string l) {
     while (!l.empty() && l.back() == ' ') l.pop_back();
@@ -231,7 +241,7 @@ std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r)
   auto verdict = [&](double zeta) {
     // Within the exponents' accuracy of 0 (a blade in vacuum, an undamped mode), the
     // sign is round-off: neither stable nor unstable.
-    if (!r.response.converged) return "-";
+    if (!r.response.converged()) return "-";
     if (std::abs(zeta) <= FloquetExponent::kTrustedZetaError) return "neutral";
     return zeta < 0 ? "stable" : "UNSTABLE";
   };

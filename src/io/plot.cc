@@ -386,7 +386,7 @@ PlotResult WritePlot(const fs::path& data, const PlotSpec& spec, const std::stri
   }
   try {
     WriteFileAtomic(r.script, GnuplotScript(spec, data.filename().string(), columns, stem));
-  } catch (const InputError& e) {
+  } catch (const FileError& e) {
     r.message = std::string("cannot write the plot script: ") + e.what();
     return r;
   }

@@ -59,12 +59,12 @@ std::filesystem::path TempName(const std::filesystem::path& dir, const std::file
   return dir / tmp_name;
 }
 
-// Creates `dir` if missing; throws InputError(where, ...) if it cannot be.
+// Creates `dir` if missing; throws FileError(where, ...) if it cannot be.
 void MakeDirectory(const std::filesystem::path& dir, const std::string& where) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) {
-    throw InputError(where, "", "cannot create directory '" + dir.string() + "': " + ec.message());
+    throw FileError(where, "cannot create directory '" + dir.string() + "': " + ec.message());
   }
 }
 
@@ -115,7 +115,7 @@ std::string CsvTable::ToString() const {
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view contents) {
   namespace fs = std::filesystem;
   const std::string where = path.string();
-  if (!path.has_filename()) throw InputError(where, "", "not a file name");
+  if (!path.has_filename()) throw UsageError("WriteFileAtomic: '" + where + "' is not a file name");
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   MakeDirectory(dir, where);
   std::error_code ec;
@@ -123,7 +123,7 @@ void WriteFileAtomic(const std::filesystem::path& path, std::string_view content
   if (!WriteAndSync(tmp, contents)) {
     const int error = errno;
     fs::remove(tmp, ec);
-    throw InputError(where, "", "cannot write '" + tmp.string() + "': " + ErrnoMessage(error));
+    throw FileError(where, "cannot write '" + tmp.string() + "': " + ErrnoMessage(error));
   }
   if (t_file_set) {
     t_file_set->staged_.push_back({tmp, path});
@@ -132,7 +132,7 @@ void WriteFileAtomic(const std::filesystem::path& path, std::string_view content
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
     const int error = errno;
     fs::remove(tmp, ec);
-    throw InputError(where, "", "cannot write: " + ErrnoMessage(error));
+    throw FileError(where, "cannot write: " + ErrnoMessage(error));
   }
 }
 
@@ -151,7 +151,7 @@ void FileSet::Commit() {
     if (::rename(staged[i].tmp.c_str(), staged[i].path.c_str()) != 0) {
       const int error = errno;
       staged_.assign(staged.begin() + static_cast<long>(i), staged.end());  // removed by ~FileSet
-      throw InputError(staged[i].path.string(), "", "cannot write: " + ErrnoMessage(error));
+      throw FileError(staged[i].path.string(), "cannot write: " + ErrnoMessage(error));
     }
   }
 }
@@ -160,13 +160,13 @@ void CheckOutputDirectory(const std::filesystem::path& dir, const std::string& o
   const std::string where = option + " '" + dir.string() + "'";
   std::error_code ec;
   if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
-    throw InputError(where + ": not a directory");
+    throw FileError(where, "not a directory");
   MakeDirectory(dir, where);
   const std::filesystem::path probe = TempName(dir, "probe");
   if (!WriteAndSync(probe, "")) {
     const int error = errno;
     std::filesystem::remove(probe, ec);
-    throw InputError(where + ": cannot write there: " + ErrnoMessage(error));
+    throw FileError(where, "cannot write there: " + ErrnoMessage(error));
   }
   std::filesystem::remove(probe, ec);
 }

@@ -43,7 +43,7 @@ class CsvTable {
 };
 
 // Writes `contents` to `path` atomically, creating missing parent directories. Throws
-// InputError naming `path` and the reason ("out/a.csv: cannot create directory 'out':
+// FileError naming `path` and the reason ("out/a.csv: cannot create directory 'out':
 // Permission denied"); the temporary file is removed. Inside a FileSet the file is only
 // staged: it appears when the set commits.
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view contents);
@@ -58,7 +58,7 @@ class FileSet {
   ~FileSet();
   FileSet(const FileSet&) = delete;
   FileSet& operator=(const FileSet&) = delete;
-  // Renames every staged file into place; throws InputError if one cannot be (those
+  // Renames every staged file into place; throws FileError if one cannot be (those
   // renamed before stay, the rest are removed).
   void Commit();
 
@@ -72,7 +72,7 @@ class FileSet {
 };
 
 // Checks, before any work, that `dir` is or can be made a directory we can write to
-// (creating it); throws InputError "OPTION 'dir': cannot ..." otherwise.
+// (creating it); throws FileError "OPTION 'dir': cannot ..." otherwise.
 void CheckOutputDirectory(const std::filesystem::path& dir, const std::string& option);
 
 // WriteFileAtomic of table.ToString().

@@ -37,7 +37,7 @@ double FlapFrequency(const Structure& s) {
 bool TakeTrim(TrimResult trim, double mu, AnalysisResult* r) {
   r->mu = mu;
   r->trim = std::move(trim);
-  if (!r->trim.converged) {
+  if (!r->trim.converged()) {
     r->failure = "trim: " + r->trim.message;
     return false;
   }
@@ -126,8 +126,8 @@ constexpr double kResponseTrimTolerance = 1e-9;
 // has converged, even if the exponents (which may jump where a pair locks at j/2 per rev,
 // e.g. flap1 in hover) have not.
 bool ResponseConverged(const QuasilinearizationReport& r) {
-  return r.converged || (!r.history.empty() && !r.response.empty() &&
-                         r.history.back().response_change < kCoupledResponseTolerance);
+  return r.converged() || (!r.history.empty() && !r.response.empty() &&
+                           r.history.back().response_change < kCoupledResponseTolerance);
 }
 
 QuasilinearizationOptions CoupledResponseOptions(const SolutionOptions& s) {
@@ -260,9 +260,8 @@ TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
   if (std::all_of(pinned.begin(), pinned.end(), [](bool p) { return p; })) {
     // Nothing to solve: the controls and the inflow are given.
     t.set_x(initial);
-    t.converged = true;
     t.residual_history = {0.0};
-    t.message = air ? "fixed controls and inflow" : "fixed controls, no air";
+    t.SetConverged(air ? "fixed controls and inflow" : "fixed controls, no air");
     return t;
   }
   const ResponseTrimEquations equations(solve, rows, pinned);
@@ -270,7 +269,7 @@ TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
   options.tolerance = std::max(options.tolerance, kResponseTrimTolerance);
   t = SolveTrim(equations, initial, options);
   t.message = name + ": " + t.message;
-  if (!t.converged && !equations.failure().empty())
+  if (!t.converged() && !equations.failure().empty())
     t.message += " (last failed evaluation: " + equations.failure() + ")";
   return t;
 }
@@ -280,7 +279,7 @@ TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
 // shaft angle, and the inflow given or Glauert's (A17) at the target thrust.
 TrimVector ResponseTrimStart(const Case& c, double mu, const TrimResult* rigid,
                              const TrimVector& fallback) {
-  TrimVector x = rigid && rigid->converged ? rigid->x() : fallback;
+  TrimVector x = rigid && rigid->converged() ? rigid->x() : fallback;
   x = ControlGuess(c, x);
   if (c.trim.type != TrimType::kCoupled) {
     x(kTrimAlphaR) = c.controls.shaft_deg.value_or(0.0) * kDegToRad;
@@ -354,14 +353,14 @@ void AnalyzeElastic(const Case& c, const Structure& s, double mu,
   r.response = InPhase(Phase::kSolver, [&] {
     return SolvePeriodicResponse(*system, QuasilinearizationOptionsFrom(c.solution));
   });
-  if (!r.response.converged) r.failure = "quasilinearization: " + r.response.message;
+  if (!r.response.converged()) r.failure = "quasilinearization: " + r.response.message;
 
   r.reference = system->Modes();
   if (!r.response.exponents().empty()) {
     r.modes = InPhase(Phase::kSolver, [&] { return LabelModes(r.response, r.reference); });
     r.trace = CheckTrace(r.response);
   }
-  if (r.response.converged) {
+  if (r.response.converged()) {
     r.hub_loads = ElasticBladeHubLoads(*system, r.response, c.rotor.blades);
   } else {
     r.hub_loads.note = "the periodic response did not converge";
@@ -432,13 +431,13 @@ void AnalyzeRigid(const Case& c, double mu, AnalysisResult* out) {
   r.response = InPhase(Phase::kSolver, [&] {
     return SolvePeriodicResponse(system, QuasilinearizationOptionsFrom(c.solution));
   });
-  if (!r.response.converged) r.failure = "quasilinearization: " + r.response.message;
+  if (!r.response.converged()) r.failure = "quasilinearization: " + r.response.message;
   r.reference = system.Modes();
   if (!r.response.exponents().empty()) {
     r.modes = LabelModes(r.response, r.reference);
     r.trace = CheckTrace(r.response);
   }
-  if (r.response.converged) {
+  if (r.response.converged()) {
     r.hub_loads = RigidFlapHubLoads(system, c.rotor, r.response);
   } else {
     r.hub_loads.note = "the periodic response did not converge";

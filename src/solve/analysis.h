@@ -49,8 +49,13 @@ struct AnalysisResult {
   // (solve/hub_loads.h); not available without air or without a converged response.
   RotorHubLoads hub_loads;
   PhaseTimes times;  // exclusive CPU time by phase of this analysis (Celi & Friedmann Fig. 2)
-  bool ok() const { return trim.converged && response.converged; }
-  std::string failure;  // why not ok
+  bool ok() const { return trim.converged() && response.converged(); }
+  // How it ended: the trim's summary if the trim did not converge (the response then did
+  // not run), else the response's. A point that threw (study/sweep.h) has a trim not run.
+  const SolverSummary& status() const {
+    return trim.converged() ? static_cast<const SolverSummary&>(response) : trim;
+  }
+  std::string failure;  // why not ok (the failed stage's message, or the exception's)
 };
 
 struct AnalysisOptions {

@@ -35,13 +35,13 @@ FloquetResult SinglePass(const MatrixFunction& B, int n, const FloquetOptions& o
   const OdeResult r = Integrate(rhs, 0.0, 2.0 * kPi, z0, {}, ode);
   result.rhs_evaluations = r.summary.rhs_evaluations;
   result.steps = r.summary.steps;
-  if (!r.summary.success) {
-    result.message = "Floquet (single pass): " + r.summary.message;
+  if (!r.summary.converged()) {
+    result.SetFrom(r.summary, "Floquet (single pass): ");
     return result;
   }
   // Eqs. (13)-(14): Phi(2 pi) = [z_1(2 pi) ... z_n(2 pi)].
   result.transition = Eigen::Map<const Eigen::MatrixXd>(r.x_final.data(), n, n);
-  result.success = true;
+  result.SetConverged("");
   return result;
 }
 
@@ -61,13 +61,13 @@ FloquetResult NPass(const MatrixFunction& B, int n, const FloquetOptions& option
     const OdeResult r = Integrate(rhs, 0.0, 2.0 * kPi, Eigen::VectorXd::Unit(n, i), {}, ode);
     result.rhs_evaluations += r.summary.rhs_evaluations;
     result.steps += r.summary.steps;
-    if (!r.summary.success) {
-      result.message = fmt::format("Floquet (n pass, column {}): {}", i, r.summary.message);
+    if (!r.summary.converged()) {
+      result.SetFrom(r.summary, fmt::format("Floquet (n pass, column {}): ", i));
       return result;
     }
     result.transition.col(i) = r.x_final;
   }
-  result.success = true;
+  result.SetConverged("");
   return result;
 }
 
@@ -107,16 +107,15 @@ FloquetResult ComputeFloquet(const MatrixFunction& B, int n, const FloquetOption
   ROTORAERO_ASSERT(n > 0);
   FloquetResult result = options.algorithm == FloquetAlgorithm::kNPass ? NPass(B, n, options)
                                                                        : SinglePass(B, n, options);
-  if (!result.success) return result;
+  if (!result.converged()) return result;
   if (!result.transition.allFinite()) {
-    result.success = false;
-    result.message = "Floquet: the transition matrix is not finite";
+    result.SetFailed(TerminationReason::kNonFinite, "Floquet: the transition matrix is not finite");
     return result;
   }
   result.exponents = CharacteristicExponents(result.transition);
   if (static_cast<int>(result.exponents.size()) != n) {
-    result.success = false;
-    result.message = "Floquet: the eigen-decomposition of the transition matrix failed";
+    result.SetFailed(TerminationReason::kEigensolverFailure,
+                     "Floquet: the eigen-decomposition of the transition matrix failed");
   }
   return result;
 }

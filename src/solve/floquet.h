@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "blade/case.h"
+#include "core/solver_summary.h"
 #include "solve/ode.h"
 
 namespace rotoraero {
@@ -44,9 +45,10 @@ struct FloquetExponent {
   bool is_real() const { return multiplier.imag() == 0.0; }
 };
 
-struct FloquetResult {
-  bool success = false;
-  std::string message;
+// converged(): Phi(2 pi) and its n exponents computed (message ""); otherwise kFailed
+// with the integration's reason (solve/ode.h), kNonFinite (Phi not finite) or
+// kEigensolverFailure.
+struct FloquetResult : SolverSummary {
   Eigen::MatrixXd transition;              // Phi(2 pi)
   std::vector<FloquetExponent> exponents;  // ascending omega, then zeta
   long rhs_evaluations = 0;                // of Eq. (11) (single pass) or Eq. (9), summed (n pass)

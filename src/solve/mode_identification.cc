@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "core/error.h"
+
 namespace rotoraero {
 
 namespace {
@@ -17,12 +19,12 @@ void CheckReference(const ModeReference& reference, int n, const ModeIdentificat
   const int m = static_cast<int>(reference.projection.cols());
   if (reference.labels.size() != r || reference.frequencies.size() != r ||
       (!reference.types.empty() && reference.types.size() != r)) {
-    throw std::invalid_argument(
+    throw UsageError(
         fmt::format("ModeReference: {} projection rows but {} labels, {} types, {} frequencies", r,
                     reference.labels.size(), reference.types.size(), reference.frequencies.size()));
   }
   if (r > 0 && (m == 0 || n < (o.use_velocity ? 2 * m : m))) {
-    throw std::invalid_argument(fmt::format(
+    throw UsageError(fmt::format(
         "ModeReference: projection has {} displacement columns, the eigenvectors {} components "
         "(need at least {})",
         m, n, o.use_velocity ? 2 * m : m));

@@ -73,7 +73,7 @@ struct IdentifiedMode {
 };
 
 // One entry per conjugate pair (the member with Im Lambda > 0) and per real multiplier,
-// in the order of `exponents`. Throws std::invalid_argument if the reference does not
+// in the order of `exponents`. Throws UsageError if the reference does not
 // fit the eigenvector size (n >= 2 m) or is inconsistent.
 std::vector<IdentifiedMode> IdentifyModes(const std::vector<FloquetExponent>& exponents,
                                           const ModeReference& reference,

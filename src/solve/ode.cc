@@ -117,17 +117,17 @@ namespace {
 void CheckArguments(double psi0, double psi1, const Eigen::VectorXd& x0,
                     const std::vector<double>& output_psi) {
   if (!(psi1 > psi0)) {
-    throw std::invalid_argument(
+    throw UsageError(
         fmt::format("Integrate: need psi1 > psi0, got [{}, {}]", psi0, psi1));
   }
   if (x0.size() == 0 || !x0.allFinite()) {
-    throw std::invalid_argument("Integrate: x0 must be non-empty and finite");
+    throw UsageError("Integrate: x0 must be non-empty and finite");
   }
   const double slack = 1e-12 * std::max(1.0, std::abs(psi1));
   for (std::size_t i = 0; i < output_psi.size(); ++i) {
     if (output_psi[i] < psi0 - slack || output_psi[i] > psi1 + slack ||
         (i > 0 && output_psi[i] < output_psi[i - 1])) {
-      throw std::invalid_argument(
+      throw UsageError(
           fmt::format("Integrate: output azimuths must be ascending in [{}, {}]; entry {} is {}",
                       psi0, psi1, i, output_psi[i]));
     }
@@ -202,7 +202,7 @@ OdeResult IntegrateCvode(const OdeRhs& rhs, double psi0, double psi1, const Eige
   NonlinSolPtr nls;  // declared before mem: CVODE is freed first
   std::unique_ptr<void, CvodeMemDeleter> mem(CVodeCreate(CV_ADAMS, context));
   if (!y || !dky || !mem) {
-    summary.message = "CVODE: allocation failed";
+    summary.SetFailed(TerminationReason::kIntegratorFailure, "CVODE: allocation failed");
     return result;
   }
   Eigen::Map<Eigen::VectorXd> y_map(N_VGetArrayPointer(y.get()), n);
@@ -216,8 +216,7 @@ OdeResult IntegrateCvode(const OdeRhs& rhs, double psi0, double psi1, const Eige
     } else if (!data.cvode_error.empty()) {
       text += ": " + data.cvode_error;
     }
-    summary.success = false;
-    summary.message = text;
+    summary.SetFailed(TerminationReason::kIntegratorFailure, text);
     summary.rhs_evaluations = data.evaluations;
   };
 
@@ -229,7 +228,8 @@ OdeResult IntegrateCvode(const OdeRhs& rhs, double psi0, double psi1, const Eige
   }
   nls.reset(SUNNonlinSol_FixedPoint(y.get(), 0, context));
   if (!nls) {
-    summary.message = "SUNNonlinSol_FixedPoint: allocation failed";
+    summary.SetFailed(TerminationReason::kIntegratorFailure,
+                      "SUNNonlinSol_FixedPoint: allocation failed");
     return result;
   }
   // Celi & Friedmann: e_A = e_R.
@@ -299,7 +299,7 @@ OdeResult IntegrateCvode(const OdeRhs& rhs, double psi0, double psi1, const Eige
   summary.steps = steps;
   summary.rhs_evaluations = data.evaluations;
   summary.psi_reached = psi1;
-  summary.success = true;
+  summary.SetConverged("");
   result.x_final = y_map;
   return result;
 }
@@ -314,6 +314,7 @@ OdeResult IntegrateRk4(const OdeRhs& rhs, double psi0, double psi1, const Eigen:
   const int n = static_cast<int>(x0.size());
 
   std::string error;
+  TerminationReason why = TerminationReason::kIntegratorFailure;
   auto eval = [&](double t, const Eigen::VectorXd& x, Eigen::VectorXd* xdot) {
     ++summary.rhs_evaluations;
     xdot->resize(n);
@@ -328,6 +329,7 @@ OdeResult IntegrateRk4(const OdeRhs& rhs, double psi0, double psi1, const Eigen:
     }
     if (!xdot->allFinite()) {
       error = fmt::format("RK4: non-finite derivative at psi = {}", t);
+      why = TerminationReason::kNonFinite;
       return false;
     }
     return true;
@@ -338,7 +340,7 @@ OdeResult IntegrateRk4(const OdeRhs& rhs, double psi0, double psi1, const Eigen:
   double psi = psi0;
   summary.psi_reached = psi0;
   if (!eval(psi, x, &k1)) {
-    summary.message = error;
+    summary.SetFailed(why, error);
     result.x_final = x;
     return result;
   }
@@ -354,7 +356,7 @@ OdeResult IntegrateRk4(const OdeRhs& rhs, double psi0, double psi1, const Eigen:
         !last || options.record_trajectory ||
         (next_output < output_psi.size() && output_psi[next_output] < psi1);
     if (!ok || (need_derivative && !eval(psi_next, x_next, &d_next))) {
-      summary.message = error;
+      summary.SetFailed(why, error);
       summary.steps = i;
       summary.psi_reached = psi;
       result.x_final = x;
@@ -381,7 +383,7 @@ OdeResult IntegrateRk4(const OdeRhs& rhs, double psi0, double psi1, const Eigen:
   }
   summary.steps = steps;
   summary.psi_reached = psi1;
-  summary.success = true;
+  summary.SetConverged("");
   result.x_final = x;
   return result;
 }

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "blade/case.h"
+#include "core/solver_summary.h"
 
 namespace rotoraero {
 
@@ -76,9 +77,10 @@ struct OdeOptions {
   void Validate() const;
 };
 
-struct OdeSummary {
-  bool success = false;
-  std::string message;       // "" on success; CVODE flag name and message on failure
+// converged(): the integration reached psi1 (message ""); otherwise kFailed with
+// kIntegratorFailure (CVODE flag name and message, or the right-hand side's throw) or
+// kNonFinite (RK4: a non-finite derivative).
+struct OdeSummary : SolverSummary {
   long rhs_evaluations = 0;  // calls of g, counted exactly
   long steps = 0;            // accepted integrator steps
   double psi_reached = 0.0;  // where the integration stopped
@@ -93,7 +95,8 @@ struct OdeResult {
 
 // Integrates x' = g(psi, x), x(psi0) = x0, from psi0 to psi1 > psi0, with x at the
 // ascending azimuths `output_psi` in [psi0, psi1]. Never throws for a failed
-// integration (see summary); throws InputError for invalid options or arguments.
+// integration (see summary); throws InputError for invalid options, UsageError for
+// invalid arguments (span, x0, output azimuths).
 OdeResult Integrate(const OdeRhs& rhs, double psi0, double psi1, const Eigen::VectorXd& x0,
                     const std::vector<double>& output_psi, const OdeOptions& options);
 

@@ -79,15 +79,18 @@ FloquetResult MagnusFloquet(const MatrixFunction& B, int n, int intervals) {
   result.steps = intervals;
   result.transition = p.Monodromy();
   if (!result.transition.allFinite()) {
-    result.message = "Floquet (propagators): the transition matrix is not finite";
+    result.SetFailed(TerminationReason::kNonFinite,
+                     "Floquet (propagators): the transition matrix is not finite");
     return result;
   }
   result.exponents = CharacteristicExponents(result.transition);
   if (static_cast<int>(result.exponents.size()) != n) {
-    result.message = "Floquet (propagators): the eigen-decomposition of the transition matrix failed";
+    result.SetFailed(TerminationReason::kEigensolverFailure,
+                     "Floquet (propagators): the eigen-decomposition of the transition matrix "
+                     "failed");
     return result;
   }
-  result.success = true;
+  result.SetConverged("");
   return result;
 }
 

@@ -188,7 +188,7 @@ double TrustedExponentChange(const std::vector<FloquetExponent>& fine,
 // One linear periodic problem q' = B q + f solved from K propagators: Phi(2 pi) and its
 // exponents, q(0) from Eq. (16) and q at the K + 1 interval ends.
 struct PropagatorSolution {
-  std::string failure;
+  SolverSummary status;  // converged: q computed
   FloquetResult floquet;
   std::vector<Eigen::VectorXd> q;  // q(2 pi k / K), k = 0..K
 };
@@ -201,28 +201,34 @@ PropagatorSolution SolveByPropagators(const LinearFunction& Bf, int n, int inter
   out.floquet.steps = intervals;
   out.floquet.transition = p.Monodromy();
   if (!out.floquet.transition.allFinite()) {
-    out.failure = "Floquet (propagators): the transition matrix is not finite";
+    out.floquet.SetFailed(TerminationReason::kNonFinite,
+                          "Floquet (propagators): the transition matrix is not finite");
+    out.status = out.floquet;
     return out;
   }
   out.floquet.exponents = CharacteristicExponents(out.floquet.transition);
   if (static_cast<int>(out.floquet.exponents.size()) != n) {
-    out.failure = "Floquet (propagators): the eigen-decomposition of the transition matrix failed";
+    out.floquet.SetFailed(
+        TerminationReason::kEigensolverFailure,
+        "Floquet (propagators): the eigen-decomposition of the transition matrix failed");
+    out.status = out.floquet;
     return out;
   }
-  out.floquet.success = true;
+  out.floquet.SetConverged("");
   // qbar(2 pi) from qbar(0) = 0 (Eq. P4), then Eq. (16).
   const Eigen::VectorXd qbar = p.March(Eigen::VectorXd::Zero(n)).back();
   const Eigen::MatrixXd I_minus_phi = Eigen::MatrixXd::Identity(n, n) - out.floquet.transition;
   const double sigma_min = Eigen::JacobiSVD<Eigen::MatrixXd>(I_minus_phi).singularValues()(n - 1);
   if (!(sigma_min > sigma_floor)) {
-    out.failure = fmt::format(
+    out.status.SetFailed(TerminationReason::kSingularMatrix, fmt::format(
         "I - Phi(2 pi) is singular (smallest singular value {:.3g} <= {:.3g}, the accuracy of "
         "Phi): a Floquet multiplier is 1, the linearized system has no isolated periodic "
         "solution",
-        sigma_min, sigma_floor);
+        sigma_min, sigma_floor));
     return out;
   }
   out.q = p.March(Eigen::PartialPivLU<Eigen::MatrixXd>(I_minus_phi).solve(qbar));
+  out.status.SetConverged("");
   return out;
 }
 
@@ -238,7 +244,7 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
   PeriodicInterpolant current;  // q^k; empty means q^0 = 0 (rigid blade)
   if (initial && !initial->empty()) {
     if (initial->dimension() != n) {
-      throw InputError(
+      throw UsageError(
           fmt::format("SolvePeriodicResponse: the initial response must have {} states", n));
     }
     current = *initial;
@@ -260,12 +266,13 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
     it.response_change = std::numeric_limits<double>::quiet_NaN();
     it.exponent_change = std::numeric_limits<double>::infinity();
     Linearization linear(system, current, options.samples);
-    auto finish = [&](const std::string& failure) {
+    // Ends the iteration; `failed`, if given, ends the solve with its reason.
+    auto finish = [&](const SolverSummary* failed = nullptr, const std::string& context = "") {
       it.model_evaluations = linear.evaluations();
       it.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       report.history.push_back(it);
       if (t_observer) t_observer(report.history.back());
-      if (!failure.empty()) report.message = fmt::format("iteration {}: {}", k, failure);
+      if (failed) report.SetFrom(*failed, fmt::format("iteration {}: {}", k, context));
     };
 
     FloquetResult floquet;
@@ -290,10 +297,10 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
         int K = stored;
         PropagatorSolution coarse = solve(K);
         solution = coarse;
-        while (coarse.failure.empty() && K < kMaxPropagatorIntervals) {
+        while (coarse.status.converged() && K < kMaxPropagatorIntervals) {
           solution = solve(2 * K);
           K *= 2;
-          if (!solution.failure.empty()) break;
+          if (!solution.status.converged()) break;
           const double dq = (solution.q.front() - coarse.q.front()).lpNorm<Eigen::Infinity>() /
                             (solution.q.front().lpNorm<Eigen::Infinity>() + options.ode.tolerance);
           const double de =
@@ -305,8 +312,8 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
       }
       it.intervals = intervals;
       floquet = std::move(solution.floquet);
-      if (!solution.failure.empty()) {
-        finish(solution.failure);
+      if (!solution.status.converged()) {
+        finish(&solution.status);
         return report;
       }
       it.exponents = floquet.exponents;
@@ -320,8 +327,8 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
                          n, floquet_options);
       it.function_evaluations += floquet.rhs_evaluations;
       it.steps += floquet.steps;
-      if (!floquet.success) {
-        finish(floquet.message);
+      if (!floquet.converged()) {
+        finish(&floquet);
         return report;
       }
       it.exponents = floquet.exponents;
@@ -339,8 +346,8 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
       const OdeResult qbar = Integrate(rhs, 0.0, period, Eigen::VectorXd::Zero(n), {}, ode);
       it.function_evaluations += qbar.summary.rhs_evaluations;
       it.steps += qbar.summary.steps;
-      if (!qbar.summary.success) {
-        finish("particular solution: " + qbar.summary.message);
+      if (!qbar.summary.converged()) {
+        finish(&qbar.summary, "particular solution: ");
         return report;
       }
       // Eq. (16): [I - Phi^k(2 pi)] q^{k+1}(0) = qbar^k(2 pi). Phi carries an integration
@@ -350,11 +357,14 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
       const double sigma_min = Eigen::JacobiSVD<Eigen::MatrixXd>(I_minus_phi).singularValues()(n - 1);
       const double sigma_floor = std::min(100.0 * options.ode.tolerance, 1e-2);
       if (!(sigma_min > sigma_floor)) {
-        finish(fmt::format(
-            "I - Phi(2 pi) is singular (smallest singular value {:.3g} <= {:.3g}, the integration "
-            "error of Phi): a Floquet multiplier is 1, the linearized system has no isolated "
-            "periodic solution",
-            sigma_min, sigma_floor));
+        SolverSummary singular;
+        singular.SetFailed(
+            TerminationReason::kSingularMatrix,
+            fmt::format("I - Phi(2 pi) is singular (smallest singular value {:.3g} <= {:.3g}, the "
+                        "integration error of Phi): a Floquet multiplier is 1, the linearized "
+                        "system has no isolated periodic solution",
+                        sigma_min, sigma_floor));
+        finish(&singular);
         return report;
       }
       const Eigen::PartialPivLU<Eigen::MatrixXd> lu(I_minus_phi);
@@ -364,8 +374,8 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
       OdeResult next = Integrate(rhs, 0.0, period, q0, output_psi, ode);
       it.function_evaluations += next.summary.rhs_evaluations;
       it.steps += next.summary.steps;
-      if (!next.summary.success) {
-        finish("periodic response: " + next.summary.message);
+      if (!next.summary.converged()) {
+        finish(&next.summary, "periodic response: ");
         return report;
       }
 
@@ -404,28 +414,28 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
     if (converged || k + 1 == options.max_iterations)
       report.linearization = linear.Table(QuasilinearizationReport::kLinearizationSamples);
     current = report.response;
-    finish("");
+    finish();
     if (converged) {
-      report.converged = true;
-      report.message = fmt::format(
+      report.SetConverged(fmt::format(
           "converged in {} iterations: response change {:.3g}, exponent change {:.3g}{} "
           "(tolerance {:.3g})",
-          k + 1, it.response_change, it.exponent_change, predicted, options.tolerance);
+          k + 1, it.response_change, it.exponent_change, predicted, options.tolerance));
       return report;
     }
   }
   const auto& last = report.history.back();
-  report.message = fmt::format(
+  std::string text = fmt::format(
       "not converged in {} iterations: response change {:.3g}, exponent change {:.3g} "
       "(tolerance {:.3g})",
       options.max_iterations, last.response_change, last.exponent_change, options.tolerance);
   if (options.max_iterations > 1 && last.response_change < 100.0 * options.ode.tolerance &&
       last.exponent_change < 100.0 * options.ode.tolerance) {
-    report.message += fmt::format(
+    text += fmt::format(
         "; the changes are near the integration tolerance e_R = {:.3g}: tighten "
         "solution.tolerance or loosen solution.ql_tolerance",
         options.ode.tolerance);
   }
+  report.SetNotConverged(TerminationReason::kIterationLimit, std::move(text));
   return report;
 }
 
@@ -466,7 +476,7 @@ std::string QuasilinearizationReport::FullReport() const {
                      it.response_change, it.exponent_change, it.function_evaluations,
                      it.model_evaluations, it.seconds, max_zeta);
   }
-  return s + message + "\n";
+  return s + BriefReport() + "\n";
 }
 
 }  // namespace rotoraero

@@ -80,10 +80,11 @@ struct QuasilinearizationIteration {
   double seconds = 0.0;
 };
 
-class QuasilinearizationReport {
+// How it ended (core/solver_summary.h): kConverged; kNotConverged with kIterationLimit;
+// kFailed with the reason of the integration or Floquet analysis that failed, or
+// kSingularMatrix (I - Phi(2 pi) singular). `message` says why, with the numbers.
+class QuasilinearizationReport : public SolverSummary {
  public:
-  bool converged = false;
-  std::string message;  // why it stopped
   std::vector<QuasilinearizationIteration> history;
   // Floquet analysis of the last linearization (about the q^k that produced `response`).
   FloquetResult floquet;
@@ -102,7 +103,7 @@ class QuasilinearizationReport {
   int iterations() const { return static_cast<int>(history.size()); }
   long function_evaluations() const;
   long model_evaluations() const;
-  // One line per iteration.
+  // One line per iteration, then BriefReport().
   std::string FullReport() const;
 };
 
@@ -121,7 +122,7 @@ class ScopedIterationObserver {
   IterationObserver previous_;
 };
 
-// Never throws for non-convergence or integration failure (see converged, message);
+// Never throws for non-convergence or integration failure (see termination, reason);
 // throws InputError for invalid options. `initial`, if given and non-empty, replaces
 // q^0 = 0 (e.g. the previous point of a sweep).
 QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,

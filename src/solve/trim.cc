@@ -7,6 +7,7 @@
 #include <utility>
 
 #include <Eigen/LU>
+#include <fmt/format.h>
 
 #include "core/autodiff.h"
 #include "core/constants.h"
@@ -114,6 +115,13 @@ void TrimResult::set_x(const TrimVector& v) {
   lambda = v(kTrimLambda);
 }
 
+std::string TrimResult::FullReport() const {
+  std::string s = fmt::format("{:>4} {:>12}\n", "step", "max |R|");
+  for (std::size_t i = 0; i < residual_history.size(); ++i)
+    s += fmt::format("{:>4} {:>12.4e}\n", i, residual_history[i]);
+  return s + BriefReport() + "\n";
+}
+
 void PropulsiveTrimTarget::Validate() const {
   Require(std::isfinite(mu) && mu >= 0.0, "mu", "finite and >= 0", mu);
   Require(std::isfinite(thrust_coefficient) && thrust_coefficient > 0.0, "C_T", "finite and > 0",
@@ -150,33 +158,35 @@ TrimResult SolveTrim(const TrimEquations& equations, const TrimVector& initial,
   for (int it = 0;; ++it) {
     store(x, r);
     if (!r.allFinite()) {
-      result.message = "trim: the residual is not finite after " + std::to_string(it) +
-                       " Newton steps";
+      result.SetFailed(TerminationReason::kNonFinite, "trim: the residual is not finite after " +
+                                                          std::to_string(it) + " Newton steps");
       return result;
     }
     const double norm = r.cwiseAbs().maxCoeff();
     result.residual_history.push_back(norm);
     if (norm <= options.tolerance) {
-      result.converged = true;
-      result.message = "trim converged in " + std::to_string(it) + " Newton steps, max |R| = " +
-                       Num(norm);
+      result.SetConverged("trim converged in " + std::to_string(it) +
+                          " Newton steps, max |R| = " + Num(norm));
       return result;
     }
     if (it >= options.max_iterations) {
-      result.message = "trim did not converge in " + std::to_string(it) +
-                       " Newton steps: max |R| = " + Num(norm) + " > tolerance " +
-                       Num(options.tolerance);
+      result.SetNotConverged(TerminationReason::kIterationLimit,
+                             "trim did not converge in " + std::to_string(it) +
+                                 " Newton steps: max |R| = " + Num(norm) + " > tolerance " +
+                                 Num(options.tolerance));
       return result;
     }
     const TrimMatrix j = equations.Jacobian(x);
     if (!j.allFinite()) {
-      result.message = "trim: the Jacobian is not finite at Newton step " + std::to_string(it);
+      result.SetFailed(TerminationReason::kNonFinite,
+                       "trim: the Jacobian is not finite at Newton step " + std::to_string(it));
       return result;
     }
     Eigen::FullPivLU<TrimMatrix> lu(j);
     if (!lu.isInvertible()) {
-      result.message = "trim: singular Jacobian at Newton step " + std::to_string(it) +
-                       " (max |R| = " + Num(norm) + ")";
+      result.SetFailed(TerminationReason::kSingularMatrix,
+                       "trim: singular Jacobian at Newton step " + std::to_string(it) +
+                           " (max |R| = " + Num(norm) + ")");
       return result;
     }
     const TrimVector dx = lu.solve(-r);
@@ -195,8 +205,10 @@ TrimResult SolveTrim(const TrimEquations& equations, const TrimVector& initial,
     result.iterations = it + 1;
     if (!accepted) {
       result.iterations = it;
-      result.message = "trim: no step along the Newton direction reduces the residual at step " +
-                       std::to_string(it) + " (max |R| = " + Num(norm) + ")";
+      result.SetNotConverged(
+          TerminationReason::kStalled,
+          "trim: no step along the Newton direction reduces the residual at step " +
+              std::to_string(it) + " (max |R| = " + Num(norm) + ")");
       return result;
     }
   }

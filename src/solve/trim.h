@@ -35,6 +35,7 @@
 
 #include "aero/inflow.h"
 #include "blade/case.h"
+#include "core/solver_summary.h"
 
 namespace rotoraero {
 
@@ -95,17 +96,18 @@ class TrimEquations {
   double fd_step_;
 };
 
-struct TrimResult {
+// How the trim ended (core/solver_summary.h): kConverged; kNotConverged with
+// kIterationLimit or kStalled; kFailed with kNonFinite (residual or Jacobian) or
+// kSingularMatrix (Jacobian).
+struct TrimResult : SolverSummary {
   double theta0 = 0.0;   // collective, rad
   double theta1c = 0.0;  // lateral cyclic (cos psi), rad
   double theta1s = 0.0;  // longitudinal cyclic (sin psi), rad
   double alpha_R = 0.0;  // hub-plane angle of attack, rad, positive nose up
   double lambda = 0.0;   // inflow ratio, positive down
   int iterations = 0;    // Newton steps taken
-  bool converged = false;
   TrimVector residuals = TrimVector::Zero();  // R at the returned point
   std::vector<double> residual_history;       // max |R_i| at each iterate
-  std::string message;
   // Filled by TrimRigidBlade / TrimPropulsive at the returned point:
   HubLoads hub;
   double weight_coefficient = 0.0;  // C_W = C_T cos(alpha_R) - C_H sin(alpha_R)
@@ -114,13 +116,15 @@ struct TrimResult {
   double beta1c = 0.0;
   double beta1s = 0.0;
 
+  // BriefReport() after one line per iterate: the step and max |R_i|.
+  std::string FullReport() const;
   TrimVector x() const;
   void set_x(const TrimVector& v);  // the unknowns theta0, theta1c, theta1s, alpha_R, lambda
 };
 
 // Damped Newton: x <- x - J^{-1} R, the step halved (up to 30 times) until |R|_2
 // decreases; converged when max_i |R_i| <= options.tolerance, within
-// options.max_iterations steps. Never throws for non-convergence: see message.
+// options.max_iterations steps. Never throws for non-convergence: see termination, reason.
 TrimResult SolveTrim(const TrimEquations& equations, const TrimVector& initial,
                      const TrimOptions& options);
 

@@ -101,7 +101,7 @@ CsvTable SweepPointTable(const SweepSpec& spec, const SweepResult& r) {
   for (const SweepPointResult& p : r.points) {
     const AnalysisResult& a = p.result;
     const TrimResult& tr = a.trim;
-    const bool trimmed = tr.converged;
+    const bool trimmed = tr.converged();
     auto row = KeyCells(p);
     row.insert(row.end(),
                {std::int64_t{a.ok() ? 1 : 0}, trimmed ? tr.theta0 * kRadToDeg : kNan,

@@ -10,7 +10,7 @@ namespace rotoraero {
 namespace {
 
 // Format tag: changes whenever the layout below changes.
-constexpr std::uint32_t kMagic = 0x52415031;  // "RAP1"
+constexpr std::uint32_t kMagic = 0x52415032;  // "RAP2"
 
 class Writer {
  public:
@@ -106,6 +106,23 @@ class Reader {
   std::size_t at_ = 0;
 };
 
+void Put(Writer& w, const SolverSummary& s) {
+  w.Put(static_cast<int>(s.termination));
+  w.Put(static_cast<int>(s.reason));
+  w.Put(s.message);
+}
+
+void Get(Reader& r, SolverSummary* s) {
+  const int termination = r.Get<int>(), reason = r.Get<int>();
+  if (termination < 0 || termination > static_cast<int>(Termination::kFailed) || reason < 0 ||
+      reason > static_cast<int>(TerminationReason::kNonFinite))
+    Reader::Fail();
+  std::string message;
+  r.Get(&message);
+  *s = SolverSummary{static_cast<Termination>(termination),
+                     static_cast<TerminationReason>(reason), std::move(message)};
+}
+
 void Put(Writer& w, const TrimResult& t) {
   w.Put(t.theta0);
   w.Put(t.theta1c);
@@ -113,10 +130,9 @@ void Put(Writer& w, const TrimResult& t) {
   w.Put(t.alpha_R);
   w.Put(t.lambda);
   w.Put(t.iterations);
-  w.Put(t.converged);
+  Put(w, static_cast<const SolverSummary&>(t));
   w.PutMatrix(Eigen::VectorXd(t.residuals));
   w.Put(t.residual_history);
-  w.Put(t.message);
   w.Put(t.hub.thrust);
   w.Put(t.hub.h_force);
   w.Put(t.hub.pitch_moment);
@@ -134,13 +150,12 @@ void Get(Reader& r, TrimResult* t) {
   r.Get(&t->alpha_R);
   r.Get(&t->lambda);
   r.Get(&t->iterations);
-  r.Get(&t->converged);
+  Get(r, static_cast<SolverSummary*>(t));
   Eigen::VectorXd res;
   r.GetMatrix(&res);
   if (res.size() != t->residuals.size()) Reader::Fail();
   t->residuals = res;
   r.Get(&t->residual_history);
-  r.Get(&t->message);
   r.Get(&t->hub.thrust);
   r.Get(&t->hub.h_force);
   r.Get(&t->hub.pitch_moment);
@@ -269,8 +284,7 @@ std::string SerializeSweepPoint(const SweepPointResult& p) {
   w.Put<std::uint64_t>(a.times.seconds.size());
   for (double s : a.times.seconds) w.Put(s);
   const QuasilinearizationReport& q = a.response;
-  w.Put(q.converged);
-  w.Put(q.message);
+  Put(w, static_cast<const SolverSummary&>(q));
   w.Put<std::uint64_t>(q.history.size());
   for (const QuasilinearizationIteration& it : q.history) {
     w.Put(it.iteration);
@@ -282,8 +296,7 @@ std::string SerializeSweepPoint(const SweepPointResult& p) {
     w.Put(it.steps);
     w.Put(it.seconds);
   }
-  w.Put(q.floquet.success);
-  w.Put(q.floquet.message);
+  Put(w, static_cast<const SolverSummary&>(q.floquet));
   w.PutMatrix(q.floquet.transition);
   Put(w, q.floquet.exponents);
   w.Put(q.floquet.rhs_evaluations);
@@ -320,8 +333,7 @@ void DeserializeSweepPoint(std::string_view bytes, SweepPointResult* p) {
   if (r.Get<std::uint64_t>() != a.times.seconds.size()) Reader::Fail();
   for (double& s : a.times.seconds) r.Get(&s);
   QuasilinearizationReport& q = a.response;
-  r.Get(&q.converged);
-  r.Get(&q.message);
+  Get(r, static_cast<SolverSummary*>(&q));
   q.history.resize(r.Size(1));
   for (QuasilinearizationIteration& it : q.history) {
     r.Get(&it.iteration);
@@ -333,8 +345,7 @@ void DeserializeSweepPoint(std::string_view bytes, SweepPointResult* p) {
     r.Get(&it.steps);
     r.Get(&it.seconds);
   }
-  r.Get(&q.floquet.success);
-  r.Get(&q.floquet.message);
+  Get(r, static_cast<SolverSummary*>(&q.floquet));
   r.GetMatrix(&q.floquet.transition);
   Get(r, &q.floquet.exponents);
   r.Get(&q.floquet.rhs_evaluations);

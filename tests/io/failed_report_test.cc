@@ -15,9 +15,9 @@ using ::testing::Not;
 AnalysisResult Diverged() {
   AnalysisResult r;
   r.mu = 0.3;
-  r.trim.converged = true;
-  r.response.converged = false;
-  r.response.message = "did not converge in 20 iterations";
+  r.trim.SetConverged("trim converged in 3 Newton steps");
+  r.response.SetNotConverged(TerminationReason::kIterationLimit,
+                             "did not converge in 20 iterations");
   r.failure = "quasilinearization: did not converge";
   r.tip.psi_deg = {0.0, 180.0};
   r.tip.flap = {0.0, 0.0};
@@ -45,23 +45,32 @@ TEST(FailedReportTest, TheJsonOfAFailedRunIsNotStable) {
   AnalysisResult r = Diverged();
   for (auto& m : r.modes) m.zeta = -1.0;  // a last iterate that looks stable
   EXPECT_FALSE(AnalysisJson("x", r)["stability"]["stable"].get<bool>());
-  r.response.converged = true;
+  // The run says how it ended, by its failed stage.
+  EXPECT_EQ(AnalysisJson("x", r)["termination"], "not_converged");
+  EXPECT_EQ(AnalysisJson("x", r)["reason"], "iteration_limit");
+  EXPECT_EQ(AnalysisJson("x", r)["response"]["reason"], "iteration_limit");
+  EXPECT_EQ(AnalysisJson("x", r)["trim"]["termination"], "converged");
+  r.response.SetConverged("converged in 3 iterations");
   EXPECT_EQ(AnalysisJson("x", r)["stability"]["stable"].get<bool>(), r.ok());
 }
 
 TEST(FailedReportTest, AFailedTrimIsNotAResult) {
   TrimResult t;
-  t.converged = false;
+  t.SetFailed(TerminationReason::kSingularMatrix, "singular Jacobian");
   t.theta0 = 1e30;
-  t.message = "singular Jacobian";
   const std::string s = TrimTable("x", 0.3, t);
   EXPECT_THAT(s, HasSubstr("(last iterate, NOT A RESULT)"));
   EXPECT_THAT(s, HasSubstr("e+31 deg"));
+  EXPECT_THAT(s, HasSubstr("singular Jacobian"));
+  const nlohmann::json j = TrimJson(0.3, t);
+  EXPECT_EQ(j["termination"], "failed");
+  EXPECT_EQ(j["reason"], "singular_matrix");
+  EXPECT_EQ(j["message"], "singular Jacobian");
 }
 
 TEST(FailedReportTest, AConvergedResultKeepsItsFixedFormat) {
   AnalysisResult r = Diverged();
-  r.response.converged = true;
+  r.response.SetConverged("converged in 3 iterations");
   r.tip.torsion_deg = {-1.4115, -0.1556};
   r.modes[0].zeta = -0.00068;
   const std::string s = AnalysisTable("x", r);
@@ -74,7 +83,7 @@ TEST(FailedReportTest, AConvergedResultKeepsItsFixedFormat) {
 // marked in the JSON and the table; the others are not.
 TEST(FailedReportTest, AnExponentBelowRoundOffIsMarkedNotTrusted) {
   AnalysisResult r = Diverged();
-  r.response.converged = true;
+  r.response.SetConverged("converged in 3 iterations");
   r.modes[0].zeta = -0.01;
   r.modes[0].exponent = 0;
   IdentifiedMode damped = r.modes[0];
@@ -97,8 +106,7 @@ TEST(FailedReportTest, AnExponentBelowRoundOffIsMarkedNotTrusted) {
 // sign is round-off and no verdict of stable or unstable is printed.
 TEST(FailedReportTest, ARealPartWithinTheAccuracyOfZeroIsNeutral) {
   AnalysisResult r = Diverged();
-  r.trim.converged = true;
-  r.response.converged = true;
+  r.response.SetConverged("converged in 3 iterations");
   r.modes[0].zeta = 1.5e-15;
   const std::string s = AnalysisTable("x", r);
   EXPECT_THAT(s, HasSubstr("neutral"));

@@ -59,8 +59,8 @@ TEST(FileSetTest, AFailureLeavesNoneOfTheSetAndTheOldFiles) {
     WriteFileAtomic(t.path / "a.csv", "new");
     WriteFileAtomic(t.path / "file" / "b.csv", "b");  // below a regular file: fails
     set.Commit();
-    FAIL() << "no InputError";
-  } catch (const InputError&) {
+    FAIL() << "no FileError";
+  } catch (const FileError&) {
   }
   EXPECT_THAT(Entries(t.path), ::testing::ElementsAre("a.csv", "file"));
   std::ifstream in(t.path / "a.csv");
@@ -88,7 +88,7 @@ TEST(FileSetTest, ConcurrentWritersOfOnePathDoNotShareATemporary) {
       for (int k = 0; k < 20; ++k) {
         try {
           WriteFileAtomic(t.path / "same.csv", std::string(1000, char('a' + i)));
-        } catch (const InputError&) {
+        } catch (const FileError&) {
           ++errors;
         }
       }
@@ -106,12 +106,12 @@ TEST(CheckOutputDirectoryTest, CreatesItOrSaysWhyNot) {
   WriteFileAtomic(t.path / "file", "x");
   try {
     CheckOutputDirectory(t.path / "file", "--output");
-    FAIL() << "no InputError";
-  } catch (const InputError& e) {
+    FAIL() << "no FileError";
+  } catch (const FileError& e) {
     EXPECT_THAT(e.what(), ::testing::StartsWith("--output '" + (t.path / "file").string() +
                                                 "': not a directory"));
   }
-  EXPECT_THROW(CheckOutputDirectory(t.path / "file" / "sub", "-o"), InputError);
+  EXPECT_THROW(CheckOutputDirectory(t.path / "file" / "sub", "-o"), FileError);
 }
 
 }  // namespace

@@ -139,15 +139,15 @@ TEST(WriteFileAtomicTest, RelativePathWithoutDirectory) {
   EXPECT_EQ(ReadFile(tmp.path() / "plain.txt"), "x");
 }
 
-TEST(WriteFileAtomicTest, UncreatableDirectoryIsAnInputErrorNamingThePath) {
+TEST(WriteFileAtomicTest, UncreatableDirectoryIsAFileErrorNamingThePath) {
   TempDir tmp;
   const fs::path file = tmp.path() / "file";
   WriteFileAtomic(file, "x");
   const fs::path out = file / "sub" / "out.csv";  // a directory below a regular file
   try {
     WriteFileAtomic(out, "data");
-    FAIL() << "no InputError";
-  } catch (const InputError& e) {
+    FAIL() << "no FileError";
+  } catch (const FileError& e) {
     EXPECT_EQ(e.where(), out.string());
     EXPECT_THAT(e.what(), StartsWith(out.string() + ": cannot create directory '" +
                                      (file / "sub").string() + "': "));
@@ -161,15 +161,15 @@ TEST(WriteFileAtomicTest, FailedRenameLeavesNothingHalfWritten) {
   fs::create_directories(out / "occupied");  // rename onto a non-empty directory fails
   try {
     WriteJson(out, nlohmann::json{{"a", 1}});
-    FAIL() << "no InputError";
-  } catch (const InputError& e) {
+    FAIL() << "no FileError";
+  } catch (const FileError& e) {
     EXPECT_THAT(e.what(), StartsWith(out.string() + ": cannot write: "));
   }
   EXPECT_THAT(DirectoryEntries(tmp.path()), ::testing::ElementsAre("result.json"));
   EXPECT_TRUE(fs::is_directory(out / "occupied"));
 }
 
-TEST(WriteFileAtomicTest, UnwritableDirectoryIsAnInputError) {
+TEST(WriteFileAtomicTest, UnwritableDirectoryIsAFileError) {
   if (::geteuid() == 0) GTEST_SKIP() << "root may write anywhere";
   TempDir tmp;
   const fs::path dir = tmp.path() / "ro";
@@ -177,8 +177,8 @@ TEST(WriteFileAtomicTest, UnwritableDirectoryIsAnInputError) {
   fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec);
   try {
     WriteFileAtomic(dir / "x.csv", "x");
-    FAIL() << "no InputError";
-  } catch (const InputError& e) {
+    FAIL() << "no FileError";
+  } catch (const FileError& e) {
     EXPECT_THAT(e.what(), HasSubstr((dir / "x.csv").string()));
     EXPECT_THAT(e.what(), HasSubstr("Permission denied"));
   }

@@ -72,7 +72,7 @@ TEST_P(RigidFlapMethodsTest, HoverExponentsAreExact) {
     params.flap_frequency = p;
     const RigidFlap blade(params);
     const FloquetResult r = Floquet(blade, method, algorithm, 1e-10);
-    ASSERT_TRUE(r.success) << r.message;
+    ASSERT_TRUE(r.converged()) << r.message;
     // beta'' + (gamma/8) beta' + p^2 beta = 0: eta = -gamma/16 +- i sqrt(p^2 - (gamma/16)^2).
     const double zeta = -5.5 / 16.0, omega = std::sqrt(p * p - zeta * zeta);
     for (const FloquetExponent& e : r.exponents) EXPECT_NEAR(e.zeta, zeta, 1e-8);
@@ -96,7 +96,7 @@ TEST_P(RigidFlapMethodsTest, LiouvilleDeterminantInForwardFlight) {
     params.mu = mu;
     const RigidFlap blade(params);
     const FloquetResult r = Floquet(blade, method, algorithm, 1e-10);
-    ASSERT_TRUE(r.success) << r.message;
+    ASSERT_TRUE(r.converged()) << r.message;
     // det Phi(2 pi) = exp(int tr B) = exp(-gamma pi / 4). Phi is accurate to
     // delta ~ 100 e_R = 1e-8, so det to ~ 2 |Phi| delta (2 x 2), relative to det.
     const double det = std::exp(-8.0 * kPi / 4.0);
@@ -129,7 +129,7 @@ TEST(RigidFlapTest, PeriodicResponseMatchesHarmonicBalance) {
     o.ode.rk4_steps = 720;
     o.tolerance = 1e-8;
     const QuasilinearizationReport r = SolvePeriodicResponse(blade, o);
-    ASSERT_TRUE(r.converged) << r.FullReport();
+    ASSERT_TRUE(r.converged()) << r.FullReport();
     EXPECT_EQ(r.iterations(), 2);  // linear: the first iterate is the answer
     const Eigen::VectorXd a = HarmonicBalance(blade, 24);
     double err = 0.0, size = 0.0;
@@ -152,7 +152,7 @@ TEST(RigidFlapTest, HoverResponseIsTheConingAngle) {
   params.flap_frequency = 1.1;
   const RigidFlap blade(params);
   const QuasilinearizationReport r = SolvePeriodicResponse(blade, {});  // e_R = 1e-6
-  ASSERT_TRUE(r.converged) << r.FullReport();
+  ASSERT_TRUE(r.converged()) << r.FullReport();
   // beta_0 = (gamma/8)(theta0 + 0.8 theta_tw - (4/3) lambda) / p^2 = 0.0303; the error
   // of a transient-free constant solution is a few e_R (absolute, e_A = e_R).
   const double beta0 = 5.5 / 8.0 * (0.2 - 0.08 - 4.0 / 3.0 * 0.05) / (1.1 * 1.1);

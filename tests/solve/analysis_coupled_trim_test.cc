@@ -25,7 +25,7 @@ TEST(CoupledTrimTest, StiffInplaneBladeMeetsTheTargetsWithItsOwnHubLoads) {
   EXPECT_LT(res.cwiseAbs().maxCoeff(), 1e-6 * c.rotor.thrust_coefficient) << res.transpose();
   // The rigid trim it started from leaves the elastic blade short of thrust; the coupled
   // trim needs more collective.
-  ASSERT_TRUE(r.rigid_trim.converged);
+  ASSERT_TRUE(r.rigid_trim.converged());
   EXPECT_GT(r.trim.theta0, r.rigid_trim.theta0);
   EXPECT_GE(r.trim.residual_history.size(), 2u);
 }

@@ -181,7 +181,7 @@ TEST(CoupledTrimTest, RigidFlapMeetsTheTargetsWithItsOwnLoads) {
   RigidBladeRotor rb = RigidBladeRotorFromCase(rotor, c.model.flap_frequency);
   rb.h_force = HForceModel::kBladeElement;
   const TrimResult full = TrimRigidBlade(rb, mu);
-  ASSERT_TRUE(full.converged);
+  ASSERT_TRUE(full.converged());
   EXPECT_NEAR(r.trim.theta0 * kRadToDeg, full.theta0 * kRadToDeg, 0.02);
   EXPECT_NEAR(r.trim.theta1s * kRadToDeg, full.theta1s * kRadToDeg, 0.05);
   EXPECT_NEAR(r.trim.alpha_R * kRadToDeg, full.alpha_R * kRadToDeg, 0.05);

@@ -55,7 +55,7 @@ TEST_P(FloquetMethodsTest, ConstantCoefficientExponentsAreEigenvaluesOfA) {
   long calls = 0;
   const FloquetResult r = ComputeFloquet(FromSystem(system, &calls), 4,
                                          Options(GetParam().method, GetParam().algorithm, 1e-10));
-  ASSERT_TRUE(r.success) << r.message;
+  ASSERT_TRUE(r.converged()) << r.message;
   EXPECT_EQ(r.rhs_evaluations, calls);
   // Phi(2 pi) = exp(2 pi A); eta = eig(A) with Im taken mod 1.
   const Eigen::VectorXcd eig = Eigen::EigenSolver<Eigen::MatrixXd>(A).eigenvalues();
@@ -78,7 +78,7 @@ TEST_P(FloquetMethodsTest, LiouvilleDeterminant) {
   long calls = 0;
   const FloquetResult r = ComputeFloquet(FromSystem(system, &calls), 6,
                                          Options(GetParam().method, GetParam().algorithm, 1e-10));
-  ASSERT_TRUE(r.success) << r.message;
+  ASSERT_TRUE(r.converged()) << r.message;
   const double trace_c0 = 2.0 * 0.05 * system.frequencies().sum();
   EXPECT_NEAR(r.transition.determinant() / std::exp(-2.0 * kPi * trace_c0), 1.0, 1e-6);
   std::complex<double> product = 1.0;
@@ -106,7 +106,7 @@ TEST(FloquetTest, SinglePassEqualsNPass) {
   const FloquetResult npass =
       ComputeFloquet(FromSystem(system, &n_calls), 8,
                      Options(Integrator::kAdams, FloquetAlgorithm::kNPass, 1e-10));
-  ASSERT_TRUE(single.success && npass.success);
+  ASSERT_TRUE(single.converged() && npass.converged());
   // Both accurate to ~100 e_R relative to |Phi|.
   EXPECT_LT((single.transition - npass.transition).norm() / single.transition.norm(), 1e-7);
   // Single pass evaluates B once per step for all n columns: far fewer evaluations.
@@ -124,7 +124,7 @@ TEST(FloquetTest, AdamsMatchesRk4) {
   const FloquetResult rk4 =
       ComputeFloquet(FromSystem(system, &calls), 6,
                      Options(Integrator::kRk4, FloquetAlgorithm::kSinglePass, 1e-10));
-  ASSERT_TRUE(adams.success && rk4.success);
+  ASSERT_TRUE(adams.converged() && rk4.converged());
   // RK4 with 1440 steps: error ~ 2 pi (h w_max)^4 / 120 ~ 1e-7 for w_max = 1.6.
   EXPECT_LT((adams.transition - rk4.transition).norm(), 1e-6);
 }
@@ -172,7 +172,7 @@ double MathieuTrace(double a) {
   const FloquetResult r =
       ComputeFloquet(FromSystem(system, &calls), 2,
                      Options(Integrator::kAdams, FloquetAlgorithm::kSinglePass, 1e-11));
-  EXPECT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(r.converged()) << r.message;
   return r.transition.trace();
 }
 

@@ -51,7 +51,7 @@ std::vector<FloquetExponent> Exponents(const PeriodicInterpolant& B, int n) {
   FloquetOptions o;
   o.ode.tolerance = 1e-10;
   FloquetResult r = ComputeFloquet([&](double psi, Eigen::MatrixXd* b) { *b = At(B, psi); }, n, o);
-  EXPECT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(r.converged()) << r.message;
   return r.exponents;
 }
 
@@ -79,7 +79,7 @@ Branch HarmonicReference(const PeriodicInterpolant& B, const FloquetExponent& e,
     OdeResult r = Integrate([&](double p, const Eigen::Ref<const Eigen::VectorXd>& q,
                                 Eigen::Ref<Eigen::VectorXd> qd) { qd = At(B, p) * q; },
                             0.0, 2 * kPi, v0, psi, o);
-    EXPECT_TRUE(r.summary.success);
+    EXPECT_TRUE(r.summary.converged());
     for (int k = 0; k < K; ++k)
       x.col(k) += (part == 0 ? Complex(1) : Complex(0, 1)) * r.x[k].cast<Complex>();
   }
@@ -359,7 +359,7 @@ TEST(ModeContinuationTest, NodalHoverLabelsTheModalExponents) {
   Case c = Baseline("stiff-inplane");
   Structure s = BuildStructure(c);
   const TrimResult trim = TrimCase(c, s, 0.0);
-  ASSERT_TRUE(trim.converged);
+  ASSERT_TRUE(trim.converged());
   const OperatingPoint point{
       .theta0 = trim.theta0, .theta1c = 0, .theta1s = 0, .mu = 0, .lambda = trim.lambda};
   auto labels = [&](Coordinates coordinates) {

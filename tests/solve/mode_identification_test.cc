@@ -29,7 +29,7 @@ std::vector<FloquetExponent> Exponents(const Eigen::MatrixXd& A, double toleranc
   o.ode.tolerance = tolerance;
   const FloquetResult r = ComputeFloquet([&](double psi, Eigen::MatrixXd* B) { *B = A; },
                                          static_cast<int>(A.rows()), o);
-  EXPECT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(r.converged()) << r.message;
   return r.exponents;
 }
 
@@ -146,7 +146,7 @@ TEST(ModeIdentificationTest, PeriodicSystemModes) {
   o.ode.tolerance = 1e-9;
   const FloquetResult r = ComputeFloquet(
       [&](double psi, Eigen::MatrixXd* B) { system.Matrix(psi, B); }, system.size(), o);
-  ASSERT_TRUE(r.success);
+  ASSERT_TRUE(r.converged());
   const auto modes = IdentifyModes(r.exponents, system.Modes());
   ASSERT_EQ(modes.size(), 4u);
   for (int i = 0; i < 4; ++i) {
@@ -171,10 +171,10 @@ TEST(ModeIdentificationTest, MacIsScaleInvariant) {
 TEST(ModeIdentificationTest, RejectsAnInconsistentReference) {
   ModeReference ref = Reference({1.0, 2.0, 3.0});  // m = 3 needs n >= 6
   Eigen::MatrixXd K = Eigen::MatrixXd::Identity(2, 2), C = 0.1 * K;
-  EXPECT_THROW(IdentifyModes(Exponents(Oscillators(K, C)), ref), std::invalid_argument);
+  EXPECT_THROW(IdentifyModes(Exponents(Oscillators(K, C)), ref), UsageError);
   ref = Reference({1.0});
   ref.labels.push_back("extra");
-  EXPECT_THROW(IdentifyModes(Exponents(Oscillators(K, C)), ref), std::invalid_argument);
+  EXPECT_THROW(IdentifyModes(Exponents(Oscillators(K, C)), ref), UsageError);
 }
 
 // Veering: w = 1.0 and 1.05, coupling kappa from 0 to 0.3. At the end the eigenvectors

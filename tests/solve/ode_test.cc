@@ -37,7 +37,7 @@ TEST_P(IntegratorTest, HarmonicOscillatorAtOutputAzimuths) {
   o.rk4_steps = 720;
   const std::vector<double> out = {0.0, 0.3, 1.0, 2.5, 4.0, 2.0 * kPi};
   const OdeResult r = Integrate(Oscillator(&calls), 0.0, 2.0 * kPi, Eigen::Vector2d(1, 0), out, o);
-  ASSERT_TRUE(r.summary.success) << r.summary.message;
+  ASSERT_TRUE(r.summary.converged()) << r.summary.message;
   ASSERT_EQ(r.x.size(), out.size());
   // Adams at e_R = 1e-9: global error over a period a few hundred e_R. RK4 with
   // h = 2 pi / 720: global error ~ 2 pi h^4 / 120 ~ 3e-10 (dense output O(h^4) too).
@@ -57,7 +57,7 @@ TEST_P(IntegratorTest, RecordedTrajectoryInterpolatesToTolerance) {
   OdeOptions o = Options(GetParam(), 1e-9);
   o.record_trajectory = true;
   const OdeResult r = Integrate(Oscillator(&calls), 0.0, 2.0 * kPi, Eigen::Vector2d(1, 0), {}, o);
-  ASSERT_TRUE(r.summary.success) << r.summary.message;
+  ASSERT_TRUE(r.summary.converged()) << r.summary.message;
   const HermiteTrajectory& t = r.trajectory;
   EXPECT_DOUBLE_EQ(t.front(), 0.0);
   EXPECT_DOUBLE_EQ(t.back(), 2.0 * kPi);
@@ -83,7 +83,9 @@ TEST_P(IntegratorTest, ThrowingRightHandSideIsAReportedFailure) {
   };
   const OdeResult r =
       Integrate(rhs, 0.0, 2.0 * kPi, Eigen::VectorXd::Ones(1), {}, Options(GetParam(), 1e-6));
-  EXPECT_FALSE(r.summary.success);
+  EXPECT_FALSE(r.summary.converged());
+  EXPECT_EQ(r.summary.termination, Termination::kFailed);
+  EXPECT_EQ(r.summary.reason, TerminationReason::kIntegratorFailure);
   EXPECT_NE(r.summary.message.find("model exploded"), std::string::npos) << r.summary.message;
   EXPECT_LE(r.summary.psi_reached, 1.0 + 1e-12);
   if (GetParam() == Integrator::kAdams) {
@@ -96,7 +98,11 @@ TEST_P(IntegratorTest, NonFiniteRightHandSideFails) {
                   Eigen::Ref<Eigen::VectorXd> xdot) { xdot[0] = psi > 2.0 ? std::nan("") : 1.0; };
   const OdeResult r =
       Integrate(rhs, 0.0, 2.0 * kPi, Eigen::VectorXd::Zero(1), {}, Options(GetParam(), 1e-6));
-  EXPECT_FALSE(r.summary.success);
+  EXPECT_FALSE(r.summary.converged());
+  // RK4 stops at the first non-finite derivative; CVODE retries smaller steps, then fails.
+  EXPECT_EQ(r.summary.reason, GetParam() == Integrator::kRk4 ? TerminationReason::kNonFinite
+                                                             : TerminationReason::kIntegratorFailure)
+      << r.summary.BriefReport();
   EXPECT_FALSE(r.summary.message.empty());
   EXPECT_LE(r.summary.psi_reached, 2.0 + 1e-12);
 }
@@ -112,7 +118,7 @@ TEST(Rk4Test, CountsFourEvaluationsPerStep) {
   OdeOptions o = Options(Integrator::kRk4, 1e-6);
   o.rk4_steps = 100;
   const OdeResult r = Integrate(Oscillator(&calls), 0.0, 2.0 * kPi, Eigen::Vector2d(1, 0), {}, o);
-  ASSERT_TRUE(r.summary.success);
+  ASSERT_TRUE(r.summary.converged());
   EXPECT_EQ(r.summary.steps, 100);
   // k1 of a step is the previous step's derivative at its end: 4 per step exactly.
   EXPECT_EQ(r.summary.rhs_evaluations, 400);
@@ -141,7 +147,7 @@ TEST(AdamsTest, TighterToleranceIsMoreAccurateAndCostsMore) {
                      Options(Integrator::kAdams, tol));
   };
   const OdeResult loose = run(1e-3), tight = run(1e-8);
-  ASSERT_TRUE(loose.summary.success && tight.summary.success);
+  ASSERT_TRUE(loose.summary.converged() && tight.summary.converged());
   const double e_loose = (loose.x_final - Eigen::Vector2d(1, 0)).norm();
   const double e_tight = (tight.x_final - Eigen::Vector2d(1, 0)).norm();
   EXPECT_LT(e_tight, 1e-6);
@@ -170,11 +176,11 @@ TEST(OdeArgumentsTest, RejectsBadSpanAndOutputs) {
   long calls = 0;
   const OdeOptions o;
   EXPECT_THROW(Integrate(Oscillator(&calls), 1.0, 1.0, Eigen::Vector2d(1, 0), {}, o),
-               std::invalid_argument);
+               UsageError);
   EXPECT_THROW(Integrate(Oscillator(&calls), 0.0, 1.0, Eigen::Vector2d(1, 0), {0.5, 0.2}, o),
-               std::invalid_argument);
+               UsageError);
   EXPECT_THROW(Integrate(Oscillator(&calls), 0.0, 1.0, Eigen::Vector2d(1, 0), {2.0}, o),
-               std::invalid_argument);
+               UsageError);
 }
 
 TEST(HermiteTrajectoryTest, ExactForCubics) {

@@ -35,7 +35,7 @@ TEST(PropagatorTest, ConstantCoefficientsAreTheExactExponential) {
   for (int K : {1, 8, 64}) {
     const FloquetResult r =
         MagnusFloquet([&](double, Eigen::MatrixXd* B) { *B = A; }, 2, K);
-    ASSERT_TRUE(r.success) << r.message;
+    ASSERT_TRUE(r.converged()) << r.message;
     // Omega = h A exactly, so Phi = exp(h A)^K = exp(2 pi A) to round-off.
     EXPECT_LT((r.transition - DampedOscillatorTransition(w, z, 2.0 * kPi)).norm(), 1e-12) << K;
     EXPECT_EQ(r.rhs_evaluations, 2 * K);
@@ -78,7 +78,7 @@ TEST(PropagatorTest, LiouvilleDeterminantAndFourthOrder) {
   Eigen::MatrixXd reference;
   {
     const FloquetResult fine = MagnusFloquet(Hill, 2, 4096);
-    ASSERT_TRUE(fine.success);
+    ASSERT_TRUE(fine.converged());
     reference = fine.transition;
     EXPECT_NEAR(reference.determinant(), std::exp(-0.2 * kPi), 1e-13);
   }
@@ -93,7 +93,7 @@ TEST(PropagatorTest, LiouvilleDeterminantAndFourthOrder) {
   FloquetOptions o;
   o.ode.tolerance = 1e-12;
   const FloquetResult adams = ComputeFloquet(Hill, 2, o);
-  ASSERT_TRUE(adams.success);
+  ASSERT_TRUE(adams.converged());
   EXPECT_LT((adams.transition - reference).norm(), 1e-9);
 }
 
@@ -113,7 +113,7 @@ TEST(PropagatorTest, MathieuCharacteristicNumbers) {
           system.Evaluate(psi, zero, zero, &F, B, nullptr);
         },
         2, 512);
-    ASSERT_TRUE(r.success);
+    ASSERT_TRUE(r.converged());
     EXPECT_NEAR(r.transition.trace(), p.trace, 5e-7) << p.a;
     EXPECT_NEAR(r.transition.determinant(), 1.0, 1e-12);  // Hamiltonian
   }
@@ -126,7 +126,7 @@ TEST(PropagatorTest, HeavilyDampedMultipliersBelowRoundOffAreNotTrusted) {
   A.diagonal() << 0.0, -3.0, -8.0;
   A(0, 1) = A(1, 2) = 0.5;  // not normal
   const FloquetResult r = MagnusFloquet([&](double, Eigen::MatrixXd* B) { *B = A; }, 3, 32);
-  ASSERT_TRUE(r.success);
+  ASSERT_TRUE(r.converged());
   int trusted = 0;
   for (const FloquetExponent& e : r.exponents) {
     if (e.trusted) {
@@ -151,7 +151,7 @@ QuasilinearizationOptions PropagatorOptions() {
 TEST(PropagatorMethodTest, ConvergesToTheManufacturedSolution) {
   const ManufacturedDuffing system;  // implicit: dF/dq' != 0
   const QuasilinearizationReport r = SolvePeriodicResponse(system, PropagatorOptions());
-  ASSERT_TRUE(r.converged) << r.FullReport();
+  ASSERT_TRUE(r.converged()) << r.FullReport();
   double err = 0.0;
   for (int i = 0; i <= 200; ++i) {
     const double psi = 2.0 * kPi * i / 200.0;
@@ -172,7 +172,7 @@ TEST(PropagatorMethodTest, AgreesWithTheIntegratedSinglePassOnTheSameTable) {
   integrate.ode.tolerance = 1e-12;
   const QuasilinearizationReport a = SolvePeriodicResponse(system, PropagatorOptions());
   const QuasilinearizationReport b = SolvePeriodicResponse(system, integrate);
-  ASSERT_TRUE(a.converged && b.converged) << a.FullReport() << b.FullReport();
+  ASSERT_TRUE(a.converged() && b.converged()) << a.FullReport() << b.FullReport();
   EXPECT_LT(ExponentChange(a.exponents(), b.exponents()), 1e-7);
 }
 
@@ -182,7 +182,7 @@ TEST(PropagatorMethodTest, SamplesZeroEvaluatesTheModelAtTheGaussPoints) {
   o.samples = 0;
   o.intervals = 256;  // a multiple of response_samples = 128
   const QuasilinearizationReport r = SolvePeriodicResponse(system, o);
-  ASSERT_TRUE(r.converged) << r.FullReport();
+  ASSERT_TRUE(r.converged()) << r.FullReport();
   EXPECT_EQ(r.history.front().model_evaluations, 512);
   EXPECT_LT((r.q(1.0) - system.Exact(1.0)).lpNorm<Eigen::Infinity>(), 1e-7);
   o.intervals = 100;  // not a multiple of the stored samples
@@ -196,7 +196,7 @@ TEST(PropagatorMethodTest, PredictiveStopSavesTheConfirmingIteration) {
   const QuasilinearizationReport full = SolvePeriodicResponse(system, o);
   o.predictive_stop = true;
   const QuasilinearizationReport early = SolvePeriodicResponse(system, o);
-  ASSERT_TRUE(full.converged && early.converged) << full.FullReport() << early.FullReport();
+  ASSERT_TRUE(full.converged() && early.converged()) << full.FullReport() << early.FullReport();
   EXPECT_EQ(early.iterations() + 1, full.iterations()) << early.FullReport();
   EXPECT_NE(early.message.find("predicted"), std::string::npos) << early.message;
   // What the confirming iteration would have changed is below the tolerance.

@@ -38,7 +38,7 @@ class QuasilinearizationMethodsTest : public ::testing::TestWithParam<Integrator
 TEST_P(QuasilinearizationMethodsTest, ConvergesToTheManufacturedSolution) {
   const ManufacturedDuffing system;  // implicit: dF/dq' != 0
   const QuasilinearizationReport r = SolvePeriodicResponse(system, Options(GetParam(), 1e-9, 1e-6));
-  ASSERT_TRUE(r.converged) << r.FullReport();
+  ASSERT_TRUE(r.converged()) << r.FullReport();
   EXPECT_LE(r.iterations(), 8) << r.FullReport();
   // The response converges to the exact periodic solution to ~100 e_R.
   EXPECT_LT(MaxError(r, system), 1e-6) << r.FullReport();
@@ -72,7 +72,7 @@ TEST(QuasilinearizationTest, ConvergesQuadratically) {
   const ManufacturedDuffing system;
   const QuasilinearizationOptions o = Options(Integrator::kAdams, 1e-11, 1e-8);
   const QuasilinearizationReport r = SolvePeriodicResponse(system, o);
-  ASSERT_TRUE(r.converged) << r.FullReport();
+  ASSERT_TRUE(r.converged()) << r.FullReport();
   // Newton's method in function space: e_{k+1} ~ C e_k^2. Above the integration noise
   // floor (~1e-10 at e_R = 1e-11) every change is below 5 (previous change)^2, and the
   // last ones fall from ~1e-2 to ~1e-4 to ~1e-9.
@@ -91,14 +91,14 @@ TEST(QuasilinearizationTest, FinalExponentsAreThoseOfTheLinearizationAboutTheSol
   const ManufacturedDuffing system;
   const QuasilinearizationReport r =
       SolvePeriodicResponse(system, Options(Integrator::kAdams, 1e-10, 1e-7));
-  ASSERT_TRUE(r.converged) << r.FullReport();
+  ASSERT_TRUE(r.converged()) << r.FullReport();
   // Liouville for B = [I - dF/dq']^{-1} dF/dq: tr B = -c / (1 + alpha), so
   // zeta_1 + zeta_2 = -c / (1 + alpha).
   const auto& e = r.exponents();
   ASSERT_EQ(e.size(), 2u);
   const DuffingParameters& p = system.parameters();
   EXPECT_NEAR(e[0].zeta + e[1].zeta, -p.c / (1.0 + p.alpha), 1e-8);
-  EXPECT_TRUE(r.floquet.success);
+  EXPECT_TRUE(r.floquet.converged());
 }
 
 TEST(QuasilinearizationTest, SinglePassAndNPassGiveTheSameHistory) {
@@ -107,7 +107,7 @@ TEST(QuasilinearizationTest, SinglePassAndNPassGiveTheSameHistory) {
   const QuasilinearizationReport single = SolvePeriodicResponse(system, o);
   o.floquet = FloquetAlgorithm::kNPass;
   const QuasilinearizationReport npass = SolvePeriodicResponse(system, o);
-  ASSERT_TRUE(single.converged && npass.converged);
+  ASSERT_TRUE(single.converged() && npass.converged());
   EXPECT_EQ(single.iterations(), npass.iterations());
   EXPECT_NEAR(single.exponents()[0].zeta, npass.exponents()[0].zeta, 1e-8);
   EXPECT_LT((single.q(2.0) - npass.q(2.0)).norm(), 1e-8);
@@ -118,9 +118,10 @@ TEST(QuasilinearizationTest, NonConvergenceIsAReportWithHistory) {
   QuasilinearizationOptions o = Options(Integrator::kAdams, 1e-8, 1e-6);
   o.max_iterations = 1;
   const QuasilinearizationReport r = SolvePeriodicResponse(system, o);
-  EXPECT_FALSE(r.converged);
+  EXPECT_FALSE(r.converged());
   ASSERT_EQ(r.history.size(), 1u);
-  EXPECT_NE(r.message.find("not converged"), std::string::npos) << r.message;
+  EXPECT_EQ(r.termination, Termination::kNotConverged) << r.BriefReport();
+  EXPECT_EQ(r.reason, TerminationReason::kIterationLimit) << r.BriefReport();
   EXPECT_FALSE(r.response.empty());  // the last iterate is still available
   EXPECT_EQ(r.q(0.0).size(), 2);
   EXPECT_FALSE(r.FullReport().empty());
@@ -161,7 +162,7 @@ TEST(QuasilinearizationTest, LinearSystemConvergesInTwoIterations) {
   const ManufacturedDuffing system(p);
   const QuasilinearizationReport r =
       SolvePeriodicResponse(system, Options(Integrator::kAdams, 1e-10, 1e-6));
-  ASSERT_TRUE(r.converged) << r.FullReport();
+  ASSERT_TRUE(r.converged()) << r.FullReport();
   EXPECT_EQ(r.iterations(), 2);
   EXPECT_LT(MaxError(r, system), 1e-7);
 }
@@ -170,9 +171,9 @@ TEST(QuasilinearizationTest, InitialGuessFromAConvergedSolution) {
   const ManufacturedDuffing system;
   const QuasilinearizationOptions o = Options(Integrator::kAdams, 1e-10, 1e-6);
   const QuasilinearizationReport first = SolvePeriodicResponse(system, o);
-  ASSERT_TRUE(first.converged);
+  ASSERT_TRUE(first.converged());
   const QuasilinearizationReport again = SolvePeriodicResponse(system, o, &first.response);
-  ASSERT_TRUE(again.converged) << again.FullReport();
+  ASSERT_TRUE(again.converged()) << again.FullReport();
   EXPECT_EQ(again.iterations(), 2);
   EXPECT_LT(again.history[0].response_change, 1e-6);
 }
@@ -185,8 +186,10 @@ TEST(QuasilinearizationTest, SingularMonodromyIsReported) {
   const ConstantCoefficientSystem system(A, Eigen::Vector2d(0, 1));
   const QuasilinearizationReport r =
       SolvePeriodicResponse(system, Options(Integrator::kAdams, 1e-6, 1e-6));
-  EXPECT_FALSE(r.converged);
-  EXPECT_NE(r.message.find("singular"), std::string::npos) << r.message;
+  EXPECT_FALSE(r.converged());
+  EXPECT_EQ(r.termination, Termination::kFailed) << r.BriefReport();
+  EXPECT_EQ(r.reason, TerminationReason::kSingularMatrix) << r.BriefReport();
+  EXPECT_NE(r.message.find("I - Phi(2 pi) is singular"), std::string::npos) << r.message;
   EXPECT_EQ(r.history.size(), 1u);
 }
 

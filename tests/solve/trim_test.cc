@@ -45,7 +45,7 @@ TEST(RigidBladeTrimTest, SatisfiesItsOwnEquationsFromHoverToMuHalf) {
   const RigidBladeRotor rotor = Baseline();
   for (double mu : {0.0, 0.1, 0.2, 0.3, 0.4, 0.5}) {
     const TrimResult t = TrimRigidBlade(rotor, mu);
-    ASSERT_TRUE(t.converged) << mu << ": " << t.message;
+    ASSERT_TRUE(t.converged()) << mu << ": " << t.message;
     EXPECT_LE(MaxAbs(t.residuals), 1e-10) << mu;
     EXPECT_LE(MaxAbs(RigidBladeTrimEquations(rotor, mu).Residual(t.x())), 1e-10) << mu;
     EXPECT_EQ(t.residual_history.size(), static_cast<size_t>(t.iterations + 1));
@@ -60,7 +60,7 @@ TEST(RigidBladeTrimTest, SatisfiesItsOwnEquationsFromHoverToMuHalf) {
 TEST(RigidBladeTrimTest, HoverIsSymmetricWithTheClassicalCollective) {
   const RigidBladeRotor rotor = Baseline();
   const TrimResult t = TrimRigidBlade(rotor, 0.0);
-  ASSERT_TRUE(t.converged) << t.message;
+  ASSERT_TRUE(t.converged()) << t.message;
   const double sa = rotor.solidity * rotor.lift_slope;
   const double lambda = std::sqrt(rotor.thrust_coefficient / 2.0);
   EXPECT_NEAR(t.theta1c, 0.0, 1e-14);
@@ -80,7 +80,7 @@ TEST(RigidBladeTrimTest, TrendsWithAdvanceRatio) {
   for (int i = 0; i <= 10; ++i) {
     const double mu = 0.05 * i;
     const TrimResult t = TrimRigidBlade(rotor, mu);
-    ASSERT_TRUE(t.converged) << mu << ": " << t.message;
+    ASSERT_TRUE(t.converged()) << mu << ": " << t.message;
     mus.push_back(mu);
     alpha.push_back(t.alpha_R);
     lambda.push_back(t.lambda);
@@ -113,7 +113,7 @@ TEST(RigidBladeTrimTest, BladeElementHForce) {
   rotor.h_force = HForceModel::kBladeElement;
   for (double mu : {0.0, 0.1, 0.2, 0.3, 0.4}) {
     const TrimResult t = TrimRigidBlade(rotor, mu);
-    ASSERT_TRUE(t.converged) << mu << ": " << t.message;
+    ASSERT_TRUE(t.converged()) << mu << ": " << t.message;
     EXPECT_LE(MaxAbs(t.residuals), 1e-10) << mu;
     ExpectSatisfiesPropulsiveTrim(rotor, mu, t);
     if (mu <= 0.2) {
@@ -124,7 +124,7 @@ TEST(RigidBladeTrimTest, BladeElementHForce) {
   }
   TrimResult t;
   EXPECT_NO_THROW(t = TrimRigidBlade(rotor, 0.5));
-  EXPECT_FALSE(t.converged);
+  EXPECT_FALSE(t.converged());
   EXPECT_FALSE(t.message.empty());
   EXPECT_FALSE(t.residual_history.empty());
   EXPECT_GT(MaxAbs(t.residuals), 1e-6);
@@ -155,7 +155,7 @@ TEST(RigidBladeTrimTest, ClosedFormMatchesIntegratedSectionLoads) {
   rotor.precone = 2.0 * kDegToRad;
   const double mu = 0.3;
   const TrimResult t = TrimRigidBlade(rotor, mu);
-  ASSERT_TRUE(t.converged) << t.message;
+  ASSERT_TRUE(t.converged()) << t.message;
   const double rho = 0.37;  // any: the coefficients are per unit rho a c
   const double chord = 0.05;
   const double a = rotor.lift_slope;
@@ -216,7 +216,7 @@ TEST(PropulsiveTrimTest, HubLoadsCallbackReproducesRigidTrim) {
   const RigidBladeRotor rotor = Baseline();
   for (double mu : {0.0, 0.25, 0.45}) {
     const TrimResult rigid = TrimRigidBlade(rotor, mu);
-    ASSERT_TRUE(rigid.converged) << rigid.message;
+    ASSERT_TRUE(rigid.converged()) << rigid.message;
     const PropulsiveTrimTarget target{mu, rotor.thrust_coefficient, rotor.flat_plate_area};
     int calls = 0;
     const HubLoadsFunction hub = [&](const TrimVector& x) {
@@ -224,7 +224,7 @@ TEST(PropulsiveTrimTest, HubLoadsCallbackReproducesRigidTrim) {
       return RigidBladeHubLoads(rotor, mu, x);
     };
     const TrimResult t = TrimPropulsive(target, hub, RigidBladeInitialGuess(rotor, mu), {});
-    ASSERT_TRUE(t.converged) << mu << ": " << t.message;
+    ASSERT_TRUE(t.converged()) << mu << ": " << t.message;
     if (mu > 0.0) {
       EXPECT_GT(calls, 10);  // Newton steps with central differences
     }
@@ -268,9 +268,10 @@ TEST(RigidBladeTrimTest, NonConvergenceIsReportedNotThrown) {
   TrimOptions options;
   options.max_iterations = 1;
   const TrimResult t = TrimRigidBlade(Baseline(), 0.4, options);
-  EXPECT_FALSE(t.converged);
+  EXPECT_FALSE(t.converged());
   EXPECT_EQ(t.iterations, 1);
-  EXPECT_NE(t.message.find("did not converge"), std::string::npos) << t.message;
+  EXPECT_EQ(t.termination, Termination::kNotConverged) << t.BriefReport();
+  EXPECT_EQ(t.reason, TerminationReason::kIterationLimit) << t.BriefReport();
   EXPECT_EQ(t.residual_history.size(), 2u);
   EXPECT_LT(t.residual_history[1], t.residual_history[0]);
   EXPECT_TRUE(t.residuals.allFinite());

@@ -49,8 +49,8 @@ TEST(ConvergenceBasesTest, GrowFromThePapersBasisAndIncludeTheCases) {
 SweepPointResult Point(int index, std::vector<std::pair<std::string, double>> modes) {
   SweepPointResult p;
   p.point.index = index;
-  p.result.trim.converged = true;
-  p.result.response.converged = true;
+  p.result.trim.SetConverged("trim converged");
+  p.result.response.SetConverged("converged");
   for (const auto& [label, zeta] : modes) {
     IdentifiedMode m;
     m.label = label;
@@ -115,7 +115,8 @@ TEST(BasisConvergenceTest, AFailedBasisIsNotJudged) {
   b.axis = {"solution.modes", {6, 7, 8}};
   b.sweep.points = {Point(0, {{"lag1", -0.01}}), Point(1, {{"lag1", -0.01}}),
                     Point(2, {{"lag1", -0.01}})};
-  b.sweep.points[1].result.response.converged = false;
+  b.sweep.points[1].result.response.SetNotConverged(TerminationReason::kIterationLimit,
+                                                    "not converged in 20 iterations");
   b.sweep.points[1].result.failure = "quasilinearization: did not converge";
   EvaluateBasisConvergence(&b);
   EXPECT_TRUE(b.failed());

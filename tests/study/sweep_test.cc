@@ -101,6 +101,7 @@ TEST(SweepTest, AFailingPointIsKeptWithItsReasonAndTheSweepGoesOn) {
   for (int i = 4; i < 8; ++i) EXPECT_TRUE(r.points[i].result.ok()) << i;
   const SweepPointResult& bad = r.points[3];  // mu = 0.3 with one step
   EXPECT_FALSE(bad.result.ok());
+  EXPECT_EQ(bad.result.trim.reason, TerminationReason::kIterationLimit);  // the trim failed
   EXPECT_THAT(bad.result.failure, HasSubstr("trim"));
 
   CsvTable t = SweepExponentTable(spec, r);

@@ -74,6 +74,13 @@ TEST(SweepTransport, SplitSweepThroughBytesEqualsRunSweep) {
     EXPECT_EQ(a.response.floquet.transition, b.response.floquet.transition);
     EXPECT_EQ(a.trim.residual_history, b.trim.residual_history);
     EXPECT_EQ(a.failure, b.failure);
+    for (const auto& [x, y] : {std::pair<const SolverSummary*, const SolverSummary*>{&a.trim, &b.trim},
+                               {&a.response, &b.response},
+                               {&a.response.floquet, &b.response.floquet}}) {
+      EXPECT_EQ(x->termination, y->termination);
+      EXPECT_EQ(x->reason, y->reason);
+      EXPECT_EQ(x->message, y->message);
+    }
   }
 }
 
