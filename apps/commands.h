@@ -1,9 +1,10 @@
+// The command line: CLI11 flags mapped onto the command functions of
+// apps/commands/commands.h.
 #pragma once
 #include <CLI/CLI.hpp>
 
 namespace rotoraero {
-// Adds every subcommand to `app`; each runs from its parse callback.
-void RegisterCommands(CLI::App& app);
-// The exit status of the command that ran (0 success, 1 solver failure).
-int ExitStatus();
+// Adds every subcommand to `app`; the one parsed runs from its callback and stores its
+// exit status (apps/commands/exit_status.h) in `*status`.
+void RegisterCommands(CLI::App& app, int* status);
 }  // namespace rotoraero

@@ -10,6 +10,9 @@ foreach(_t ${_tests})
   add_executable(${_name} ${_t})
   target_link_libraries(${_name} PRIVATE rotoraero::study GTest::gtest_main GTest::gmock)
   target_include_directories(${_name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  if(_concern STREQUAL "apps")
+    target_link_libraries(${_name} PRIVATE rotoraero_commands)  # the command functions
+  endif()
   target_compile_definitions(${_name} PRIVATE ROTORAERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              ROTORAERO_BINARY="$<TARGET_FILE:rotoraero>")
   file(STRINGS ${_t} _lab REGEX "^// ctest-labels:")

@@ -183,12 +183,20 @@ TEST(HardeningCliTest, Rk4WithinTheLimitButInaccurateIsAnnounced) {
   EXPECT_THAT(r.err, HasSubstr("use at least 198 steps"));
 }
 
+// A file-system failure (an output path that cannot be a directory): status 4, nothing
+// computed, one line "rotoraero: error: ..." naming the option and the path.
 TEST(HardeningCliTest, OutputDirectoryIsCheckedBeforeTheComputation) {
   const fs::path file = Scratch() / "a-file";
   std::ofstream(file) << "x";
-  ExpectInputError(Rotoraero("analyze " + Case("rigid-flap.toml") + " --output " + file.string()),
-                   "not a directory");
-  ExpectInputError(Rotoraero("paper --only fig4 -o " + file.string()), "not a directory");
+  for (const CliRun& r :
+       {Rotoraero("analyze " + Case("rigid-flap.toml") + " --output " + file.string()),
+        Rotoraero("paper --only fig4 -o " + file.string())}) {
+    EXPECT_EQ(r.status, 4) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    EXPECT_THAT(r.err, StartsWith("rotoraero: error: "));
+    EXPECT_THAT(r.err, HasSubstr("'" + file.string() + "': not a directory"));
+  }
 }
 
 TEST(HardeningCliTest, WriteErrorsOnStdoutFail) {
