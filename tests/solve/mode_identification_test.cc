@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/constants.h"
+#include "core/error.h"
 #include "model/textbook.h"
 
 namespace rotoraero {
