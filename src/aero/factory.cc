@@ -1,3 +1,4 @@
+#include "core/error.h"
 #include "aero/factory.h"
 
 #include <stdexcept>
@@ -17,7 +18,7 @@ std::string SectionModelName(SectionModelType type) {
     case SectionModelType::kQuasiSteady:
       return "quasi-steady";
   }
-  throw std::invalid_argument("SectionModelName: unknown section model type");
+  throw UsageError("SectionModelName: unknown section model type");
 }
 
 std::optional<SectionModelType> SectionModelFromName(std::string_view name) {
@@ -39,7 +40,7 @@ std::shared_ptr<const SectionModel> MakeSectionModel(const AeroOptions& options,
       return std::make_shared<QuasiSteadyAero>(airfoil.lift_slope, airfoil.drag_coefficient,
                                                airfoil.moment_coefficient);
   }
-  throw std::invalid_argument("MakeSectionModel: unknown section model type");
+  throw UsageError("MakeSectionModel: unknown section model type");
 }
 
 }  // namespace rotoraero

@@ -31,7 +31,7 @@ auto InPhase(Phase p, F&& f) {
 bool TakeTrim(TrimResult trim, double mu, AnalysisResult* r) {
   r->mu = mu;
   r->trim = std::move(trim);
-  if (!r->trim.converged) {
+  if (!r->trim.converged()) {
     r->failure = "trim: " + r->trim.message;
     return false;
   }
@@ -123,14 +123,14 @@ void AnalyzeElastic(const Case& c, const Structure& s, double mu,
   r.response = InPhase(Phase::kSolver, [&] {
     return SolvePeriodicResponse(*system, QuasilinearizationOptionsFrom(c.solution));
   });
-  if (!r.response.converged) r.failure = "quasilinearization: " + r.response.message;
+  if (!r.response.converged()) r.failure = "quasilinearization: " + r.response.message;
 
   r.reference = system->Modes();
   if (!r.response.exponents().empty()) {
     r.modes = InPhase(Phase::kSolver, [&] { return LabelModes(r.response, r.reference); });
     r.trace = CheckTrace(r.response);
   }
-  if (r.response.converged) {
+  if (r.response.converged()) {
     r.hub_loads = ElasticBladeHubLoads(*system, ResponseOf(r.response), c.rotor.blades);
   } else {
     r.hub_loads.note = "the periodic response did not converge";
@@ -201,13 +201,13 @@ void AnalyzeRigid(const Case& c, double mu, AnalysisResult* out) {
   r.response = InPhase(Phase::kSolver, [&] {
     return SolvePeriodicResponse(system, QuasilinearizationOptionsFrom(c.solution));
   });
-  if (!r.response.converged) r.failure = "quasilinearization: " + r.response.message;
+  if (!r.response.converged()) r.failure = "quasilinearization: " + r.response.message;
   r.reference = system.Modes();
   if (!r.response.exponents().empty()) {
     r.modes = LabelModes(r.response, r.reference);
     r.trace = CheckTrace(r.response);
   }
-  if (r.response.converged) {
+  if (r.response.converged()) {
     r.hub_loads = RigidFlapHubLoads(system, c.rotor, ResponseOf(r.response));
   } else {
     r.hub_loads.note = "the periodic response did not converge";

@@ -150,7 +150,7 @@ TrimResult TrimCase(const Case& c, const Structure& s, double mu) {
 // has converged, even if the exponents (which may jump where a pair locks at j/2 per rev,
 // e.g. flap1 in hover) have not.
 bool ResponseConverged(const QuasilinearizationReport& r) {
-  return r.converged || (!r.history.empty() && !r.response.empty() &&
+  return r.converged() || (!r.history.empty() && !r.response.empty() &&
                          r.history.back().response_change < kCoupledResponseTolerance);
 }
 
@@ -215,9 +215,8 @@ TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
   if (std::all_of(pinned.begin(), pinned.end(), [](bool p) { return p; })) {
     // Nothing to solve: the controls and the inflow are given.
     t.set_x(initial);
-    t.converged = true;
     t.residual_history = {0.0};
-    t.message = air ? "fixed controls and inflow" : "fixed controls, no air";
+    t.SetConverged(air ? "fixed controls and inflow" : "fixed controls, no air");
     return t;
   }
   const ResponseTrimEquations equations(solve, rows, pinned);
@@ -225,7 +224,7 @@ TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
   options.tolerance = std::max(options.tolerance, kResponseTrimTolerance);
   t = SolveTrim(equations, initial, options);
   t.message = name + ": " + t.message;
-  if (!t.converged && !equations.failure().empty())
+  if (!t.converged() && !equations.failure().empty())
     t.message += " (last failed evaluation: " + equations.failure() + ")";
   return t;
 }
@@ -235,7 +234,7 @@ TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
 // shaft angle, and the inflow given or Glauert's (A17) at the target thrust.
 TrimVector ResponseTrimStart(const Case& c, double mu, const TrimResult* rigid,
                              const TrimVector& fallback) {
-  TrimVector x = rigid && rigid->converged ? rigid->x() : fallback;
+  TrimVector x = rigid && rigid->converged() ? rigid->x() : fallback;
   x = ControlGuess(c, x);
   if (c.trim.type != TrimType::kCoupled) {
     x(kTrimAlphaR) = c.controls.shaft_deg.value_or(0.0) * kDegToRad;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include <Eigen/LU>
+#include <fmt/format.h>
 
 #include "core/error.h"
 #include "core/format.h"
@@ -24,6 +25,13 @@ void TrimResult::set_x(const TrimVector& v) {
   lambda = v(kTrimLambda);
 }
 
+std::string TrimResult::FullReport() const {
+  std::string s = fmt::format("{:>4} {:>12}\n", "step", "max |R|");
+  for (std::size_t i = 0; i < residual_history.size(); ++i)
+    s += fmt::format("{:>4} {:>12.4e}\n", i, residual_history[i]);
+  return s + BriefReport() + "\n";
+}
+
 TrimResult SolveTrim(const TrimEquations& equations, const TrimVector& initial,
                      const TrimSolverOptions& options) {
   if (!(options.tolerance > 0.0) || options.max_iterations < 0) {
@@ -40,33 +48,35 @@ TrimResult SolveTrim(const TrimEquations& equations, const TrimVector& initial,
   for (int it = 0;; ++it) {
     store(x, r);
     if (!r.allFinite()) {
-      result.message = "trim: the residual is not finite after " + std::to_string(it) +
-                       " Newton steps";
+      result.SetFailed(TerminationReason::kNonFinite, "trim: the residual is not finite after " +
+                                                          std::to_string(it) + " Newton steps");
       return result;
     }
     const double norm = r.cwiseAbs().maxCoeff();
     result.residual_history.push_back(norm);
     if (norm <= options.tolerance) {
-      result.converged = true;
-      result.message = "trim converged in " + std::to_string(it) + " Newton steps, max |R| = " +
-                       Num(norm);
+      result.SetConverged("trim converged in " + std::to_string(it) +
+                          " Newton steps, max |R| = " + Num(norm));
       return result;
     }
     if (it >= options.max_iterations) {
-      result.message = "trim did not converge in " + std::to_string(it) +
-                       " Newton steps: max |R| = " + Num(norm) + " > tolerance " +
-                       Num(options.tolerance);
+      result.SetNotConverged(TerminationReason::kIterationLimit,
+                             "trim did not converge in " + std::to_string(it) +
+                                 " Newton steps: max |R| = " + Num(norm) + " > tolerance " +
+                                 Num(options.tolerance));
       return result;
     }
     const TrimMatrix j = equations.Jacobian(x);
     if (!j.allFinite()) {
-      result.message = "trim: the Jacobian is not finite at Newton step " + std::to_string(it);
+      result.SetFailed(TerminationReason::kNonFinite,
+                       "trim: the Jacobian is not finite at Newton step " + std::to_string(it));
       return result;
     }
     Eigen::FullPivLU<TrimMatrix> lu(j);
     if (!lu.isInvertible()) {
-      result.message = "trim: singular Jacobian at Newton step " + std::to_string(it) +
-                       " (max |R| = " + Num(norm) + ")";
+      result.SetFailed(TerminationReason::kSingularMatrix,
+                       "trim: singular Jacobian at Newton step " + std::to_string(it) +
+                           " (max |R| = " + Num(norm) + ")");
       return result;
     }
     const TrimVector dx = lu.solve(-r);
@@ -85,8 +95,10 @@ TrimResult SolveTrim(const TrimEquations& equations, const TrimVector& initial,
     result.iterations = it + 1;
     if (!accepted) {
       result.iterations = it;
-      result.message = "trim: no step along the Newton direction reduces the residual at step " +
-                       std::to_string(it) + " (max |R| = " + Num(norm) + ")";
+      result.SetNotConverged(
+          TerminationReason::kStalled,
+          "trim: no step along the Newton direction reduces the residual at step " +
+              std::to_string(it) + " (max |R| = " + Num(norm) + ")");
       return result;
     }
   }

@@ -1,3 +1,4 @@
+#include "core/error.h"
 #include "system/finite_difference.h"
 
 #include <algorithm>
@@ -33,10 +34,10 @@ void FiniteDifferenceJacobians(const PeriodicSystem& system, double psi,
                                Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot, double step) {
   const int n = system.size();
   if (q.size() != n || qdot.size() != n)
-    throw std::invalid_argument("FiniteDifferenceJacobians: q and q' must have the system's size " +
+    throw UsageError("FiniteDifferenceJacobians: q and q' must have the system's size " +
                                 std::to_string(n));
   if (!(step > 0.0))
-    throw std::invalid_argument("FiniteDifferenceJacobians: the step must be > 0, got " +
+    throw UsageError("FiniteDifferenceJacobians: the step must be > 0, got " +
                                 std::to_string(step));
   if (dFdq) Differences(system, psi, q, qdot, 0, step, dFdq);
   if (dFdqdot) Differences(system, psi, q, qdot, 1, step, dFdqdot);

@@ -16,7 +16,7 @@ namespace rotoraero {
 inline constexpr double kCentralDifferenceStep = 6.0554544523933395e-6;
 
 // dF/dq and dF/dq' (either may be null) by central differences of the value of `system`
-// (2 n evaluations per non-null Jacobian). Throws std::invalid_argument unless q and q'
+// (2 n evaluations per non-null Jacobian). Throws UsageError (core/error.h) unless q and q'
 // have size n and step > 0.
 void FiniteDifferenceJacobians(const PeriodicSystem& system, double psi,
                                const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,

@@ -27,7 +27,7 @@ struct JacobianCheckResult {
 };
 
 // The model's Jacobians (Evaluate) against FiniteDifferenceJacobians at every point.
-// Throws std::invalid_argument for a point whose sizes are not the model's.
+// Throws UsageError for a point whose sizes are not the model's.
 JacobianCheckResult CheckJacobians(const PeriodicSystem& system,
                                    const std::vector<JacobianCheckPoint>& points,
                                    double step = kCentralDifferenceStep);

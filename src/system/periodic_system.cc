@@ -1,3 +1,4 @@
+#include "core/error.h"
 #include "system/periodic_system.h"
 
 #include <stdexcept>
@@ -22,7 +23,7 @@ void PeriodicSystem::Evaluate(double psi, const Eigen::VectorXd& q, const Eigen:
                               Eigen::MatrixXd* dFdqdot) const {
   const int n = size();
   if (q.size() != n || qdot.size() != n)
-    throw std::invalid_argument("PeriodicSystem::Evaluate: q and q' must have the system's size " +
+    throw UsageError("PeriodicSystem::Evaluate: q and q' must have the system's size " +
                                 std::to_string(n) + ", got " + std::to_string(q.size()) +
                                 " and " + std::to_string(qdot.size()));
   if (dFdq || dFdqdot) {

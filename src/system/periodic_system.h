@@ -47,7 +47,7 @@ class PeriodicSystem {
   virtual int size() const = 0;
 
   // F(q, q'; psi) (n) and, where non-null, dF/dq and dF/dq' (n x n); any of the three
-  // may be null. Throws std::invalid_argument unless q and q' have size n, and
+  // may be null. Throws UsageError (core/error.h) unless q and q' have size n, and
   // std::logic_error if the model returns outputs of the wrong size.
   void Evaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                 Eigen::VectorXd* F, Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot) const;

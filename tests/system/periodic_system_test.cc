@@ -2,6 +2,8 @@
 // default central-difference Jacobians of a value-only model and the Jacobian checker.
 #include "system/periodic_system.h"
 
+#include "core/error.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -75,13 +77,13 @@ TEST(PeriodicSystemTest, EvaluateChecksSizes) {
   Eigen::VectorXd F;
   EXPECT_THROW(s.Evaluate(0.0, Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(2), &F, nullptr,
                           nullptr),
-               std::invalid_argument);
+               UsageError);
   EXPECT_THROW(s.Evaluate(0.0, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(1), &F, nullptr,
                           nullptr),
-               std::invalid_argument);
+               UsageError);
   try {
     s.Evaluate(0.0, Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3), &F, nullptr, nullptr);
-  } catch (const std::invalid_argument& e) {
+  } catch (const UsageError& e) {
     EXPECT_STREQ(e.what(),
                  "PeriodicSystem::Evaluate: q and q' must have the system's size 2, got 3 and 3");
   }
@@ -133,7 +135,7 @@ TEST(JacobianCheckTest, FindsAWrongEntry) {
   EXPECT_LT(r.dFdqdot_error, 1e-8);
   EXPECT_EQ(r.max_relative_error, r.dFdq_error);
   EXPECT_THROW(CheckJacobians(ManufacturedDuffing(), JacobianCheckPoints(3, 1, 1.0)),
-               std::invalid_argument);
+               UsageError);
 }
 
 }  // namespace
