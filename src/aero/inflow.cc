@@ -8,6 +8,7 @@
 #include "core/constants.h"
 #include "core/error.h"
 #include "core/format.h"
+#include "core/roots.h"
 
 namespace rotoraero {
 
@@ -26,21 +27,6 @@ struct Momentum {
   }
 };
 
-// Bisection for a sign change of f on [lo, hi] (f(lo), f(hi) of opposite sign).
-template <class F>
-double Bisect(const F& f, double lo, double hi) {
-  const bool rising = f(lo) < f(hi);
-  for (int i = 0; i < 200 && hi - lo > 1e-17 * std::max(1.0, std::abs(lo)); ++i) {
-    const double mid = 0.5 * (lo + hi);
-    if ((f(mid) < 0.0) == rising) {
-      lo = mid;
-    } else {
-      hi = mid;
-    }
-  }
-  return 0.5 * (lo + hi);
-}
-
 // Several roots need G' < 0 somewhere: the largest value of |lambda| / (mu^2 + lambda^2)^{3/2}
 // is 2 / (3 sqrt(3) mu^2), at lambda = -mu / sqrt(2), so this needs mu^2 < C_T / (3 sqrt(3)).
 // Then there are several roots if the local maximum of G is above zero and the local
@@ -51,8 +37,9 @@ bool HasSeveralRoots(const Momentum& p) {
   if (p.DG(turn) >= 0.0) return false;
   auto dg = [&p](double l) { return p.DG(l); };
   const double far = -(std::sqrt(0.5 * p.c_t) + p.mu);  // G' > 0 beyond this
-  const double local_max = Bisect(dg, far, turn);
-  const double local_min = Bisect(dg, turn, 0.0);
+  const RootOptions o{.x_tolerance = 1e-17, .max_iterations = 200};
+  const double local_max = FindRoot(dg, far, turn, o).x;
+  const double local_min = FindRoot(dg, turn, 0.0, o).x;
   return p.G(local_max) > 0.0 && p.G(local_min) < 0.0;
 }
 
@@ -86,31 +73,18 @@ InflowSolution SolveGlauertInflow(double thrust_coefficient, double mu, double a
   // 0 < lambda_i <= C_T / (2 mu) brackets the root; so does lambda_i <= max(2 |m|,
   // sqrt(C_T)) (if lambda_i >= 2 |m| then |lambda| >= lambda_i / 2), which keeps the
   // bracket, and the tolerance scaled by it, finite as mu -> 0.
-  double lo = -p.m;
-  double hi = -p.m + std::min(thrust_coefficient / (2.0 * mu),
-                              std::max(2.0 * std::abs(p.m), std::sqrt(thrust_coefficient)));
+  const double lo = -p.m;
+  const double hi = -p.m + std::min(thrust_coefficient / (2.0 * mu),
+                                    std::max(2.0 * std::abs(p.m), std::sqrt(thrust_coefficient)));
   const double scale = std::max({thrust_coefficient, std::abs(lo), std::abs(hi), 1e-300});
-  double x = hi;
-  for (int it = 1; it <= 200; ++it) {
-    s.iterations = it;
-    const double g = p.G(x);
-    if (std::abs(g) <= 1e-15 * scale) break;
-    if (g > 0.0) {
-      hi = x;
-    } else {
-      lo = x;
-    }
-    const double dg = p.DG(x);
-    double next = (dg > 0.0) ? x - g / dg : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (hi - lo <= 4e-16 * scale) {
-      x = next;
-      break;
-    }
-    x = next;
-  }
-  s.lambda = x;
-  s.induced = x + p.m;
+  // Newton from hi, safeguarded by bisection (G is increasing where it crosses zero).
+  const RootOptions o{.f_tolerance = 1e-15 * scale, .x_tolerance = 4e-16 * scale,
+                      .max_iterations = 200};
+  const RootResult r = FindRootNewton([&p](double l) { return p.G(l); },
+                                      [&p](double l) { return p.DG(l); }, lo, hi, hi, o);
+  s.iterations = r.iterations;
+  s.lambda = r.x;
+  s.induced = r.x + p.m;
   return s;
 }
 

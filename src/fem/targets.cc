@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "core/roots.h"
 #include "fem/linear_operator.h"
 #include "fem/mesh.h"
 #include "fem/modes.h"
@@ -113,34 +114,9 @@ TargetSolution ResolveTargets(const BladeProperties& blade, int gauss_points) {
         throw InputError("", it.key, fmt::format("target {} /rev cannot be reached", target));
     }
     // Illinois (modified regula falsi) on the monotone frequency-scale relation.
-    double f_a = f_lo - target, f_b = freq(hi) - target, a = lo, b = hi;
-    int side = 0;
-    for (int iter = 0; iter < 100 && b - a > 1e-14 * b; ++iter) {
-      double c = (a * f_b - b * f_a) / (f_b - f_a);
-      double f_c = freq(c) - target;
-      if (f_c == 0.0) {
-        a = b = c;
-        break;
-      }
-      if ((f_c < 0) == (f_a < 0)) {
-        a = c;
-        f_a = f_c;
-        if (side == -1) f_b *= 0.5;
-        side = -1;
-      } else {
-        b = c;
-        f_b = f_c;
-        if (side == 1) f_a *= 0.5;
-        side = 1;
-      }
-      if (std::abs(f_c) < 1e-13 * target) {
-        a = b = c;
-        break;
-      }
-    }
-    lo = a;
-    hi = b;
-    *it.scale = 0.5 * (lo + hi);
+    const RootResult r = FindRoot([&](double x) { return freq(x) - target; }, lo, hi,
+                                  {.f_tolerance = 1e-13 * target, .x_relative = 1e-14});
+    *it.scale = r.x;
     sol.blade.*(it.field) = shape.Scaled(*it.scale);
   }
   return sol;
