@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "core/format.h"
 
 namespace rotoraero {
 
@@ -69,11 +70,6 @@ void MakeDirectory(const std::filesystem::path& dir, const std::string& where) {
 }
 
 }  // namespace
-
-std::string FormatDouble(double v) {
-  if (std::isnan(v)) return "nan";  // not "-nan"
-  return fmt::format("{}", v);
-}
 
 std::string CsvField(std::string_view text) {
   if (text.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(text);

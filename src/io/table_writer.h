@@ -13,17 +13,13 @@
 
 namespace rotoraero {
 
-// The shortest text that reads back (strtod) as exactly `v`: "0.1", "-2", "1e-08",
-// "1.2345678901234567e+20"; "nan", "inf" or "-inf" otherwise.
-std::string FormatDouble(double v);
-
 // `text` as one CSV field (RFC 4180): quoted, with quotes doubled, if it holds a comma,
 // a double quote, a CR or an LF; unchanged otherwise.
 std::string CsvField(std::string_view text);
 
 using TableCell = std::variant<double, std::int64_t, std::string>;
 
-// A table with named columns; doubles are written with FormatDouble.
+// A table with named columns; doubles are written with FormatDouble (core/format.h).
 class CsvTable {
  public:
   explicit CsvTable(std::vector<std::string> columns);

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "core/format.h"
 #include "study/sweep_output.h"
 
 namespace rotoraero {
@@ -21,9 +22,6 @@ std::string BasisName(const BasisConvergence& b, int i) {
   return b.axis.key == "solution.modes" ? fmt::format("{} coupled", n)
                                         : fmt::format("{}/dof uncoupled", n);
 }
-
-std::string F5(double x) { return std::isfinite(x) ? fmt::format("{:+.5f}", x) : "-"; }
-std::string E2(double x) { return std::isfinite(x) ? fmt::format("{:.1e}", x) : "-"; }
 
 // Largest |a - b| over the rows present in both bases i and j, and the row giving it.
 std::pair<double, std::string> MaxDifference(const std::vector<ConvergenceRow>& rows, int i,
@@ -143,12 +141,12 @@ std::string ConvergenceTable(const BasisConvergence& b) {
   s += fmt::format("   ({})\n", b.axis.key);
   for (const ConvergenceRow& r : b.rows) {
     s += fmt::format("  {:<14}", r.label + (r.judged ? " *" : ""));
-    for (double z : r.zeta) s += fmt::format(" {:>10}", F5(z));
+    for (double z : r.zeta) s += fmt::format(" {:>10}", Fixed(z, 5, true));
     s += "\n";
   }
   auto line = [&](const char* title, const std::vector<double>& v) {
     s += fmt::format("  {:<14}", title);
-    for (double x : v) s += fmt::format(" {:>10}", E2(x));
+    for (double x : v) s += fmt::format(" {:>10}", Scientific(x, 1));
     s += "\n";
   };
   line("max change", b.change);
@@ -168,11 +166,11 @@ std::string ConvergenceTable(const BasisConvergence& b) {
                      BasisName(b, b.converged_from), BasisName(b, last));
   else
     s += fmt::format("no basis smaller than the largest ({}) is within it", BasisName(b, last));
-  s += fmt::format("; the last step changed the real parts by {} ({}).\n", E2(b.change[last]),
+  s += fmt::format("; the last step changed the real parts by {} ({}).\n", Scientific(b.change[last], 1),
                    b.last_step_converged() ? "converged" : "NOT converged");
   if (b.own >= 0 && b.own < last)
     s += fmt::format("  the case's basis ({}) differs from the largest by {} ({}): {}.\n",
-                     BasisName(b, b.own), E2(b.difference[b.own]), b.worst[b.own],
+                     BasisName(b, b.own), Scientific(b.difference[b.own], 1), b.worst[b.own],
                      b.own_converged() ? "converged" : "NOT converged");
   else if (b.own == last)
     s += fmt::format("  the case's basis ({}) is the largest tried: judge it by the last step.\n",

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "core/constants.h"
+#include "core/format.h"
 #include "io/analysis_report.h"
 
 namespace rotoraero {

@@ -11,37 +11,18 @@
 #include <sstream>
 #include <string>
 
+#include "core/format.h"
 #include "io/table_writer.h"
+#include "support/test_support.h"
 
 namespace rotoraero {
 namespace {
 
 namespace fs = std::filesystem;
+using testing_support::ReadFile;
+using testing_support::TempDir;
 using ::testing::HasSubstr;
 using ::testing::Not;
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "rotoraero-plot-XXXXXX").string();
-    path_ = ::mkdtemp(pattern.data());
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
 
 // Width and height from the IHDR chunk of a PNG file; {0, 0} if it is not a PNG.
 std::pair<uint32_t, uint32_t> PngSize(const fs::path& p) {
