@@ -13,14 +13,14 @@ std::string InstabilityVerdict(double max_zeta, double band) {
   return Verdict(max_zeta > 0, max_zeta > -band);
 }
 
-std::string RatioVerdict(double ratio) { return Verdict(ratio >= 1.5, ratio > 1.1); }
+std::string RatioVerdict(double ratio) { return Verdict(ratio >= kLargeRatio, ratio > kPartRatio); }
 
 std::string Table1Verdict(double worst_relative) {
-  return Verdict(worst_relative <= 0.112, worst_relative <= 0.25);
+  return Verdict(worst_relative <= kTable1Spread, worst_relative <= kTable1Partly);
 }
 
 std::string CostVerdict(double solver_share) {
-  return solver_share < 0.1 ? "reproduced" : "not reproduced";
+  return solver_share < kMinusculeShare ? "reproduced" : "not reproduced";
 }
 
 ToleranceVerdictResult ToleranceVerdict(const std::vector<ToleranceStat>& s) {

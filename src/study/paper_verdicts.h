@@ -18,16 +18,23 @@ std::string Verdict(bool full, bool part);
 inline constexpr double kNeutralBand = 0.005;  // per rev
 std::string InstabilityVerdict(double max_zeta, double band = kNeutralBand);
 
-// A "large" or "sharp" increase of the tip torsion: peak-to-peak ratio >= 1.5,
-// partly > 1.1.
+// An instability the paper places at the edge of its range (Fig. 8, mu > 0.4): partly
+// reproduced when it stays within this of neutral.
+inline constexpr double kNearNeutral = 0.01;  // per rev
+
+// A "large" or "sharp" increase of the tip torsion: peak-to-peak ratio >= kLargeRatio,
+// partly > kPartRatio.
+inline constexpr double kLargeRatio = 1.5, kPartRatio = 1.1;
 std::string RatioVerdict(double ratio);
 
 // Table 1: largest relative difference from the paper's column (A); reproduced within
 // the paper's own 11 % spread between its two programs, partly within 25 %.
+inline constexpr double kTable1Spread = 0.112, kTable1Partly = 0.25;
 std::string Table1Verdict(double worst_relative);
 
 // Fig. 2: the integrator and bookkeeping ("ODE overhead") take a minuscule share
-// (< 10 %) of the CPU time.
+// (< kMinusculeShare) of the CPU time.
+inline constexpr double kMinusculeShare = 0.1;
 std::string CostVerdict(double solver_share);
 
 // Fig. 3, one entry per tolerance e_R from the loosest to the tightest.
