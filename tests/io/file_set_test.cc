@@ -14,22 +14,13 @@
 
 #include "core/error.h"
 #include "io/table_writer.h"
+#include "support/test_support.h"
 
 namespace rotoraero {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct TempDir {
-  TempDir() : path(fs::temp_directory_path() / fs::path("rotoraero-fileset-" +
-                                                        std::to_string(::getpid()) + "-" +
-                                                        std::to_string(counter++))) {
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  fs::path path;
-  static inline int counter = 0;
-};
+using testing_support::TempDir;
 
 std::vector<std::string> Entries(const fs::path& dir) {
   std::vector<std::string> names;
@@ -42,28 +33,28 @@ TEST(FileSetTest, CommitWritesEveryFile) {
   TempDir t;
   {
     FileSet set;
-    WriteFileAtomic(t.path / "a.csv", "a");
-    WriteFileAtomic(t.path / "b.json", "b");
-    EXPECT_FALSE(fs::exists(t.path / "a.csv"));  // staged only
+    WriteFileAtomic(t.path() / "a.csv", "a");
+    WriteFileAtomic(t.path() / "b.json", "b");
+    EXPECT_FALSE(fs::exists(t.path() / "a.csv"));  // staged only
     set.Commit();
   }
-  EXPECT_THAT(Entries(t.path), ::testing::ElementsAre("a.csv", "b.json"));
+  EXPECT_THAT(Entries(t.path()), ::testing::ElementsAre("a.csv", "b.json"));
 }
 
 TEST(FileSetTest, AFailureLeavesNoneOfTheSetAndTheOldFiles) {
   TempDir t;
-  WriteFileAtomic(t.path / "a.csv", "old");
-  WriteFileAtomic(t.path / "file", "x");
+  WriteFileAtomic(t.path() / "a.csv", "old");
+  WriteFileAtomic(t.path() / "file", "x");
   try {
     FileSet set;
-    WriteFileAtomic(t.path / "a.csv", "new");
-    WriteFileAtomic(t.path / "file" / "b.csv", "b");  // below a regular file: fails
+    WriteFileAtomic(t.path() / "a.csv", "new");
+    WriteFileAtomic(t.path() / "file" / "b.csv", "b");  // below a regular file: fails
     set.Commit();
     FAIL() << "no InputError";
   } catch (const InputError&) {
   }
-  EXPECT_THAT(Entries(t.path), ::testing::ElementsAre("a.csv", "file"));
-  std::ifstream in(t.path / "a.csv");
+  EXPECT_THAT(Entries(t.path()), ::testing::ElementsAre("a.csv", "file"));
+  std::ifstream in(t.path() / "a.csv");
   std::string text((std::istreambuf_iterator<char>(in)), {});
   EXPECT_EQ(text, "old");
 }
@@ -72,11 +63,11 @@ TEST(FileSetTest, AnExceptionBeforeCommitLeavesNothing) {
   TempDir t;
   try {
     FileSet set;
-    WriteFileAtomic(t.path / "a.csv", "a");
+    WriteFileAtomic(t.path() / "a.csv", "a");
     throw std::runtime_error("the computation failed");
   } catch (const std::runtime_error&) {
   }
-  EXPECT_TRUE(fs::is_empty(t.path));
+  EXPECT_TRUE(fs::is_empty(t.path()));
 }
 
 TEST(FileSetTest, ConcurrentWritersOfOnePathDoNotShareATemporary) {
@@ -87,7 +78,7 @@ TEST(FileSetTest, ConcurrentWritersOfOnePathDoNotShareATemporary) {
     threads.emplace_back([&, i] {
       for (int k = 0; k < 20; ++k) {
         try {
-          WriteFileAtomic(t.path / "same.csv", std::string(1000, char('a' + i)));
+          WriteFileAtomic(t.path() / "same.csv", std::string(1000, char('a' + i)));
         } catch (const InputError&) {
           ++errors;
         }
@@ -95,23 +86,23 @@ TEST(FileSetTest, ConcurrentWritersOfOnePathDoNotShareATemporary) {
     });
   for (auto& th : threads) th.join();
   EXPECT_EQ(errors.load(), 0);
-  EXPECT_THAT(Entries(t.path), ::testing::ElementsAre("same.csv"));
+  EXPECT_THAT(Entries(t.path()), ::testing::ElementsAre("same.csv"));
 }
 
 TEST(CheckOutputDirectoryTest, CreatesItOrSaysWhyNot) {
   TempDir t;
-  CheckOutputDirectory(t.path / "new" / "dir", "--output");
-  EXPECT_TRUE(fs::is_directory(t.path / "new" / "dir"));
-  EXPECT_TRUE(fs::is_empty(t.path / "new" / "dir"));
-  WriteFileAtomic(t.path / "file", "x");
+  CheckOutputDirectory(t.path() / "new" / "dir", "--output");
+  EXPECT_TRUE(fs::is_directory(t.path() / "new" / "dir"));
+  EXPECT_TRUE(fs::is_empty(t.path() / "new" / "dir"));
+  WriteFileAtomic(t.path() / "file", "x");
   try {
-    CheckOutputDirectory(t.path / "file", "--output");
+    CheckOutputDirectory(t.path() / "file", "--output");
     FAIL() << "no InputError";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), ::testing::StartsWith("--output '" + (t.path / "file").string() +
+    EXPECT_THAT(e.what(), ::testing::StartsWith("--output '" + (t.path() / "file").string() +
                                                 "': not a directory"));
   }
-  EXPECT_THROW(CheckOutputDirectory(t.path / "file" / "sub", "-o"), InputError);
+  EXPECT_THROW(CheckOutputDirectory(t.path() / "file" / "sub", "-o"), InputError);
 }
 
 }  // namespace

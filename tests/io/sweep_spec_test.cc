@@ -11,27 +11,17 @@
 
 #include "blade/case_file.h"
 #include "core/error.h"
+#include "support/test_support.h"
 
 namespace rotoraero {
 namespace {
 
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
-
-// The message of the InputError thrown by `f`, or "" (with a test failure) if none.
-template <typename F>
-std::string ErrorOf(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError";
-  return "";
-}
+using testing_support::MessageOf;
 
 std::string MuError(const std::string& text) {
-  return ErrorOf([&] { ParseSweepValues("--mu", text); });
+  return MessageOf<InputError>([&] { ParseSweepValues("--mu", text); });
 }
 
 TEST(SweepValuesTest, RangeIncludesStopAndHitsDecimalsExactly) {
@@ -119,7 +109,7 @@ TEST(VaryOptionTest, KeyAndValues) {
 }
 
 TEST(VaryOptionTest, Errors) {
-  auto vary_error = [](const std::string& text) { return ErrorOf([&] { ParseVaryOption(text); }); };
+  auto vary_error = [](const std::string& text) { return MessageOf<InputError>([&] { ParseVaryOption(text); }); };
   EXPECT_EQ(vary_error("blade.x_I"),
             "--vary 'blade.x_I': expected key=values, e.g. blade.x_I=-0.05,0,0.05");
   EXPECT_EQ(vary_error("x_I=0,1"),
@@ -179,13 +169,13 @@ TEST(SweepSpecTest, WithoutMuOrVary) {
 }
 
 TEST(SweepSpecTest, Errors) {
-  EXPECT_EQ(ErrorOf([] { ParseSweepSpec("0:0.5", {}); }),
+  EXPECT_EQ(MessageOf<InputError>([] { ParseSweepSpec("0:0.5", {}); }),
             "--mu '0:0.5': expected start:stop:step or a comma-separated list");
-  EXPECT_EQ(ErrorOf([] {
+  EXPECT_EQ(MessageOf<InputError>([] {
               ParseSweepSpec(std::nullopt, {"blade.x_I=0,1", "blade.x_I=2"});
             }),
             "--vary 'blade.x_I=2': blade.x_I is already varied");
-  EXPECT_EQ(ErrorOf([] {
+  EXPECT_EQ(MessageOf<InputError>([] {
               ParseSweepSpec("0:0.99:0.01", {"blade.x_I=0:0.99:0.01", "a.b=1,2"});
             }),
             "--vary 'a.b=1,2': the sweep would have 20000 points, more than 10000");

@@ -5,19 +5,18 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cmath>
-#include <cstdio>
-#include <memory>
-#include <sys/wait.h>
 
 #include "blade/case_file.h"
 #include "core/error.h"
+#include "support/test_support.h"
 
 namespace rotoraero {
 namespace {
 
 using ::testing::HasSubstr;
+using testing_support::CliResult;
+using testing_support::RunCli;
 
 Case Stiff(std::vector<std::string> sets = {}) {
   return LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml", sets);
@@ -124,27 +123,12 @@ TEST(BasisConvergenceTest, AFailedBasisIsNotJudged) {
   EXPECT_THAT(ConvergenceTable(b), HasSubstr("7 coupled failed: quasilinearization"));
 }
 
-struct CliRun {
-  int status;
-  std::string out;
-};
-CliRun Rotoraero(const std::string& args) {
-  const std::string cmd = std::string(ROTORAERO_BINARY) + " " + args + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe.get())) > 0) out.append(buf.data(), n);
-  const int status = pclose(pipe.release());
-  return {WEXITSTATUS(status), out};
-}
-
 TEST(AnalyzeConvergenceTest, JsonOfTheSoftBladeInHover) {
   // Two elements (at most 12 coupled modes) keep the run short.
-  const CliRun r = Rotoraero("analyze " + std::string(ROTORAERO_SOURCE_DIR) +
+  const CliResult r = RunCli("analyze " + std::string(ROTORAERO_SOURCE_DIR) +
                              "/cases/soft-inplane.toml --mu 0 --convergence --format json "
                              "--set 'blade.nodes=[0, 0.5, 1]'");
-  ASSERT_EQ(r.status, 0) << r.out;
+  ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["key"], "solution.modes");
   EXPECT_EQ(j["tolerance"], 1e-3);
@@ -162,15 +146,15 @@ TEST(AnalyzeConvergenceTest, JsonOfTheSoftBladeInHover) {
 
 TEST(AnalyzeConvergenceTest, BadInputIsExitTwo) {
   const std::string c = std::string(ROTORAERO_SOURCE_DIR) + "/cases/soft-inplane.toml";
-  CliRun r = Rotoraero("analyze " + c + " --convergence --set solution.coordinates=nodal");
+  CliResult r = RunCli("analyze " + c + " --convergence --set solution.coordinates=nodal");
   EXPECT_EQ(r.status, 2);
-  EXPECT_THAT(r.out, HasSubstr("'solution.coordinates'"));
-  r = Rotoraero("analyze " + c + " --convergence --convergence-tol 0");
+  EXPECT_THAT(r.err, HasSubstr("'solution.coordinates'"));
+  r = RunCli("analyze " + c + " --convergence --convergence-tol 0");
   EXPECT_EQ(r.status, 2);
-  r = Rotoraero("analyze " + c + " --convergence --output /tmp/x");
+  r = RunCli("analyze " + c + " --convergence --output /tmp/x");
   EXPECT_EQ(r.status, 2);
-  EXPECT_THAT(r.out, HasSubstr("--output"));
-  r = Rotoraero("analyze " + std::string(ROTORAERO_SOURCE_DIR) +
+  EXPECT_THAT(r.err, HasSubstr("--output"));
+  r = RunCli("analyze " + std::string(ROTORAERO_SOURCE_DIR) +
                 "/cases/rigid-flap.toml --convergence");
   EXPECT_EQ(r.status, 2);
 }

@@ -12,18 +12,14 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "support/test_support.h"
 
 namespace rotoraero {
 namespace {
 
 using ::testing::HasSubstr;
-
-std::string Slurp(const std::filesystem::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using testing_support::ReadFile;
+using testing_support::TempDir;
 
 TEST(PaperItemsTest, ParsesListsInReportOrder) {
   EXPECT_EQ(ParsePaperItems("").size(), 13u);
@@ -148,8 +144,8 @@ TEST(PaperVerdictTest, ChangeBetweenTrims) {
 }
 
 TEST(PaperTest, Table1AndFigure1Report) {
-  const auto dir = std::filesystem::path(testing::TempDir()) / "paper_table1";
-  std::filesystem::remove_all(dir);
+  const TempDir tmp("rotoraero-paper");
+  const auto dir = tmp / "paper_table1";
   int points = 0;
   PaperSummary s = RunPaper({.output = dir,
                              .items = {"table1", "fig1"},
@@ -161,7 +157,7 @@ TEST(PaperTest, Table1AndFigure1Report) {
   EXPECT_EQ(s.failed, 0);
   ASSERT_FALSE(s.files.empty());
   EXPECT_EQ(s.files.front(), dir / "REPORT.md");
-  const std::string md = Slurp(dir / "REPORT.md");
+  const std::string md = ReadFile(dir / "REPORT.md");
   EXPECT_THAT(md, HasSubstr("## Table 1"));
   EXPECT_THAT(md, HasSubstr("| flap1 | -0."));
   EXPECT_THAT(md, HasSubstr("-0.3819"));  // the paper's column (A), quoted
@@ -176,12 +172,12 @@ TEST(PaperTest, Table1AndFigure1Report) {
   EXPECT_EQ(s.verdicts[0].item, "Table 1");
   EXPECT_FALSE(s.verdicts[0].converged.empty());
   EXPECT_TRUE(s.verdicts[1].converged.empty());  // Fig. 1: no stability verdict
-  const std::string summary = Slurp(dir / "SUMMARY.md");
+  const std::string summary = ReadFile(dir / "SUMMARY.md");
   EXPECT_THAT(summary, HasSubstr("| Table 1 |"));
   EXPECT_THAT(summary, ::testing::Not(HasSubstr(" s on ")));  // no times
 
   // table1.csv: every paper mode with our value beside the paper's.
-  const std::string csv = Slurp(dir / "table1.csv");
+  const std::string csv = ReadFile(dir / "table1.csv");
   EXPECT_THAT(csv, HasSubstr("mode,ours,paper_A,paper_B,ours_vs_A,ours_vs_B,ours_converged\n"));
   for (const char* m : {"lag2,", "flap1,", "flap2,", "torsion1,", "torsion2,"})
     EXPECT_THAT(csv, HasSubstr(std::string("\n") + m)) << m;

@@ -18,11 +18,14 @@
 #include "blade/case_file.h"
 #include "core/error.h"
 #include "study/sweep_output.h"
+#include "support/test_support.h"
 
 namespace rotoraero {
 namespace {
 
 using ::testing::HasSubstr;
+using testing_support::ReadFile;
+using testing_support::TempDir;
 
 std::string CasePath(const std::string& name) {
   return std::string(ROTORAERO_SOURCE_DIR) + "/cases/" + name;
@@ -37,13 +40,6 @@ auto Loader(const std::string& name, std::vector<std::string> sets = {}) {
     all.insert(all.end(), overrides.begin(), overrides.end());
     return LoadCase(path, all);
   };
-}
-
-std::string Slurp(const std::filesystem::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
 }
 
 TEST(ParallelForTest, RunsEveryIndexOnceAndRethrowsTheFirstError) {
@@ -138,9 +134,8 @@ TEST(SweepTest, AnAnalysisThatThrowsFailsItsPointOnly) {
 }
 
 TEST(SweepTest, AReusedDirectoryLosesTheOldPlots) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("rotoraero-stale-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const TempDir tmp("rotoraero-stale");
+  const std::filesystem::path& dir = tmp.path();
   for (const char* f : {"real_flap9.png", "real_flap9.svg", "frequencies_7.gp",
                         "tip_torsion.png", "notes.txt"})
     std::ofstream(dir / f) << "old";
@@ -153,7 +148,6 @@ TEST(SweepTest, AReusedDirectoryLosesTheOldPlots) {
   EXPECT_FALSE(std::filesystem::exists(dir / "tip_torsion.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "notes.txt"));  // not ours: kept
   EXPECT_TRUE(std::filesystem::exists(dir / "results.csv"));
-  std::filesystem::remove_all(dir);
 }
 
 TEST(SweepTest, ABadValueStopsTheSweepBeforeAnyWork) {
@@ -175,12 +169,12 @@ TEST(SweepTest, ABadValueStopsTheSweepBeforeAnyWork) {
 TEST(SweepTest, CsvAndJsonContents) {
   SweepSpec spec = ParseSweepSpec("0,0.2", {"model.lock_number=4,6"});
   SweepResult r = RunSweep(Loader("rigid-flap.toml"), spec, {.jobs = 2});
-  const auto dir = std::filesystem::path(testing::TempDir()) / "sweep_csv_json";
-  std::filesystem::remove_all(dir);
+  const TempDir tmp("rotoraero-sweep");
+  const auto dir = tmp / "sweep_csv_json";
   SweepOutput out = WriteSweepOutput(dir, "rigid-flap", spec, r, {.plots = false});
   EXPECT_EQ(out.files.size(), 4u);
 
-  const std::string csv = Slurp(dir / "results.csv");
+  const std::string csv = ReadFile(dir / "results.csv");
   EXPECT_THAT(csv, HasSubstr("point,model.lock_number,mu,mode,real,imag,primary,converged,"
                              "ambiguous,participation,failure\n"));
   // Point 3: gamma = 6 at mu = 0.2, damping -6/16.
@@ -197,7 +191,7 @@ TEST(SweepTest, CsvAndJsonContents) {
   }
   EXPECT_EQ(rows, 4);
 
-  auto j = nlohmann::json::parse(Slurp(dir / "results.json"));
+  auto j = nlohmann::json::parse(ReadFile(dir / "results.json"));
   EXPECT_EQ(j["case"], "rigid-flap");
   EXPECT_EQ(j["points_total"], 4);
   EXPECT_EQ(j["points_failed"], 0);
@@ -207,7 +201,7 @@ TEST(SweepTest, CsvAndJsonContents) {
   EXPECT_TRUE(j["points"][1]["analysis"]["ok"]);
   EXPECT_EQ(j["sweep"]["mu"].size(), 2u);
 
-  const std::string tip = Slurp(dir / "tip_response.csv");
+  const std::string tip = ReadFile(dir / "tip_response.csv");
   EXPECT_THAT(tip, HasSubstr("point,model.lock_number,mu,psi_deg,flap,lag,torsion_deg\n"));
 }
 
@@ -215,14 +209,14 @@ TEST(SweepTest, PlotsAreWrittenFromTheCsvFiles) {
   if (!FindGnuplot()) GTEST_SKIP() << "gnuplot not installed";
   SweepSpec spec = ParseSweepSpec("0:0.2:0.1", {});
   SweepResult r = RunSweep(Loader("rigid-flap.toml"), spec, {.jobs = 2});
-  const auto dir = std::filesystem::path(testing::TempDir()) / "sweep_plots";
-  std::filesystem::remove_all(dir);
+  const TempDir tmp("rotoraero-sweep");
+  const auto dir = tmp / "sweep_plots";
   SweepOutput out = WriteSweepOutput(dir, "rigid-flap", spec, r);
   EXPECT_FALSE(out.no_gnuplot);
   EXPECT_TRUE(out.plot_warning.empty()) << out.plot_warning;
   for (const char* f : {"real_flap1.png", "real_flap1.gp", "frequencies.svg", "tip_torsion.png"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
-  EXPECT_THAT(Slurp(dir / "real_flap1.gp"), HasSubstr("'results.csv'"));
+  EXPECT_THAT(ReadFile(dir / "real_flap1.gp"), HasSubstr("'results.csv'"));
 }
 
 // Elastic blade: tracking keeps one label per mode from hover to mu = 0.1.

@@ -23,7 +23,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -33,11 +32,14 @@
 #include <fmt/format.h>
 
 #include "study/paper.h"
+#include "support/test_support.h"
 
 namespace rotoraero {
 namespace {
 
 namespace fs = std::filesystem;
+using testing_support::ReadFile;
+using testing_support::TempDir;
 
 const fs::path kBaselines = fs::path(ROTORAERO_SOURCE_DIR) / "tests/verification/baselines";
 
@@ -88,7 +90,7 @@ std::vector<std::string> SplitCsvLine(std::istream& in, bool* ok) {
 
 Csv ReadCsv(const fs::path& p) {
   Csv c;
-  std::ifstream in(p);
+  std::istringstream in(ReadFile(p));
   bool ok = false;
   c.header = SplitCsvLine(in, &ok);
   while (true) {
@@ -182,7 +184,7 @@ void Compare(const std::string& file, const Csv& base, const Csv& run,
 // The rows of SUMMARY.md's table: item + the paper's words -> the two verdicts.
 std::map<std::string, std::pair<std::string, std::string>> SummaryVerdicts(const fs::path& p) {
   std::map<std::string, std::pair<std::string, std::string>> v;
-  std::ifstream in(p);
+  std::istringstream in(ReadFile(p));
   std::string line;
   while (std::getline(in, line)) {
     if (line.rfind("| ", 0) != 0 || line.rfind("| item", 0) == 0 || line.rfind("| ---", 0) == 0)
@@ -205,8 +207,8 @@ const char* kFamilies[] = {"stiff-x_I", "stiff-x_A", "soft-x_I", "soft-x_A"};
 TEST(PaperBaselineTest, EndResultsMatchTheStoredBaselines) {
   ASSERT_TRUE(fs::exists(kBaselines / "table1.csv"))
       << "no baselines: run scripts/update-baselines.sh";
-  const fs::path dir = fs::path(testing::TempDir()) / "paper_baseline";
-  fs::remove_all(dir);
+  const TempDir tmp("rotoraero-paper-baseline");
+  const fs::path dir = tmp / "paper_baseline";
   PaperSummary s = RunPaper({.output = dir,
                              .items = ParsePaperItems("table1,fig1,fig4,fig5,fig6,fig7,fig8,"
                                                       "fig9,fig10,fig11,fig12"),
