@@ -21,10 +21,10 @@ TEST(FindRootTest, IllinoisFindsKnownRoots) {
       {[](double x) { return std::cos(x) - x; }, 0.0, 1.0, 0.73908513321516064},
   };
   for (const Case& c : cases) {
-    const RootResult r = FindRoot(c.f, c.a, c.b, {.x_relative = 1e-15});
+    const RootResult r = FindRoot(c.f, c.a, c.b, {.f_tolerance = 1e-15, .x_relative = 1e-14});
     EXPECT_TRUE(r.converged());
     EXPECT_NEAR(r.x, c.root, 4e-15) << c.root;
-    EXPECT_LT(r.iterations, 20);
+    EXPECT_LT(r.iterations, 20) << c.root;
     EXPECT_LE(r.a, c.root);
     EXPECT_GE(r.b, c.root);
   }

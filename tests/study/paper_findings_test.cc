@@ -54,7 +54,7 @@ Run Family(const std::string& key,
 }
 
 TEST(PaperFindingsTest, EveryStatementOfAFigureIsTested) {
-  const Run r = Family("blade.x_I", [](double, double, const std::string&) { return -0.1; });
+  const paper::Run r = Family("blade.x_I", [](double, double, const std::string&) { return -0.1; });
   for (const Figure& f : Figures()) {
     EXPECT_EQ(FigureClaims(r, f).size(), f.statements.size()) << f.number;
     for (const Claim& c : FigureClaims(r, f)) EXPECT_FALSE(c.verdict.empty()) << f.number;
@@ -98,7 +98,7 @@ TEST(PaperFindingsTest, Figure4FollowsTheNumbers) {
 TEST(PaperFindingsTest, TipResponseRatios) {
   auto stable = [](double, double, const std::string&) { return -0.1; };
   // Fig. 5: the CG behind doubles the peak-to-peak tip torsion.
-  const Run r = Family("blade.x_I", stable, [](double x) { return x < 0 ? 4.0 : 2.0; });
+  const paper::Run r = Family("blade.x_I", stable, [](double x) { return x < 0 ? 4.0 : 2.0; });
   const std::vector<Claim> c = FigureClaims(r, FigureNumber(5));
   ASSERT_EQ(c.size(), 1u);
   EXPECT_EQ(c[0].verdict, "reproduced");
@@ -119,7 +119,7 @@ TEST(PaperFindingsTest, TipResponseRatios) {
 }
 
 TEST(PaperFindingsTest, Table1AgainstThePapersColumn) {
-  Run v;
+  paper::Run v;
   v.spec.mu = {kTable1Mu};
   SweepPointResult p;
   p.result.mu = kTable1Mu;

@@ -48,7 +48,7 @@ TEST(TestSupportTest, MatrixComparisonAndThrowMessages) {
   const ::testing::AssertionResult r = MatricesNear(a, b, 1e-10);
   EXPECT_FALSE(r);
   EXPECT_THAT(r.message(), HasSubstr("at (1, 0)"));
-  EXPECT_FALSE(MatricesNear(a, Eigen::Matrix3d::Zero(), 1.0));
+  EXPECT_FALSE(MatricesNear(Eigen::MatrixXd(a), Eigen::MatrixXd::Zero(3, 3), 1.0));
   EXPECT_EQ(MessageOf<std::invalid_argument>([] { throw std::invalid_argument("bad key"); }),
             "bad key");
   ROTORAERO_EXPECT_THROW_WITH(throw std::runtime_error("disk full: /x"), std::runtime_error,
