@@ -18,6 +18,14 @@ inline std::string FormatDouble(double v) {
   return fmt::format("{}", v);
 }
 
+// FormatDouble without the exponent's leading zero, for prose: "1e-5", "0.001".
+inline std::string FormatCompact(double v) {
+  std::string s = FormatDouble(v);
+  const size_t e = s.find("e-0");
+  if (e != std::string::npos) s.erase(e + 2, 1);
+  return s;
+}
+
 // `decimals` places ("%.5f"; with `sign`, "%+.5f"), "-" when `x` is not finite
 // (a value the report does not have).
 inline std::string Fixed(double x, int decimals, bool sign = false) {

@@ -484,7 +484,7 @@ void WriteFigure3(Report& rep, const std::map<std::string, Run>& runs) {
       "real part against e_R = {} (point by point), taken from the last linearization when "
       "the iteration did not converge.\n\n| e_R | min | average | max | "
       "iterations | converged | max abs Δζ |\n| --- | --- | --- | --- | --- | --- | --- |\n{}\n",
-      MuList(kProcedureMu), FormatDouble(kToleranceStudyQlFloor), kToleranceStudyIterations,
+      MuList(kProcedureMu), FormatCompact(kToleranceStudyQlFloor), kToleranceStudyIterations,
       FormatDouble(kTolerances.back()), rows);
   const ToleranceVerdictResult v = ToleranceVerdict(stats);
   const double default_tolerance = SolutionOptions{}.tolerance;
@@ -586,7 +586,7 @@ void WriteConvergence(Report& rep, const std::map<std::string, Run>& runs) {
       "changes by less than {} would take {} to {} iterations ({} in all). **Verdict: {}.**"
       "\n\n",
       kConvergenceText, st.converged, st.runs, st.min_iterations, st.max_iterations, st.total,
-      st.mean(), FormatDouble(SolutionOptions{}.ql_tolerance), FormatDouble(kLooseChange),
+      st.mean(), FormatDouble(SolutionOptions{}.ql_tolerance), FormatCompact(kLooseChange),
       loose_mn, loose_mx, loose_total,
       st.converged == st.runs
           ? fmt::format("reproduced (convergence in every case; {})",
@@ -694,11 +694,16 @@ void WriteDifferences(Report& rep, const std::map<std::string, Run>& runs) {
                                  kNeutralBand)
                    : fmt::format(
                          "- **Near-neutral modes.** Largest real part over μ ≤ 0.5 within {} "
-                         "per rev of neutral: {}{} of these {} cross zero in one basis and not "
-                         "in the other; so close to neutral, whether they cross may also depend "
-                         "on values the paper does not give (k_m, C_d0, the flat-plate area and "
-                         "the trim's H-force).\n",
-                         kNeutralBand, near, sign_differs, listed);
+                         "per rev of neutral: {}{}; so close to neutral, whether they cross "
+                         "zero may also depend on values the paper does not give (k_m, C_d0, "
+                         "the flat-plate area and the trim's H-force).\n",
+                         kNeutralBand, near,
+                         sign_differs == 0
+                             ? std::string(listed == 1 ? "its sign is the same with both bases"
+                                                       : "the sign of each is the same with "
+                                                         "both bases")
+                             : fmt::format("{} of these {} {} unstable with one basis only",
+                                           sign_differs, listed, sign_differs == 1 ? "is" : "are"));
     // CG ahead at low mu.
     const std::vector<double> worse = MuWhereAbove(p.si, 0.05, 0, "lag1");
     std::string cg = fmt::format(
