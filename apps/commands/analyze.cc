@@ -6,11 +6,11 @@
 #include "apps/commands/commands.h"
 #include "apps/commands/exit_status.h"
 #include "apps/commands/shared.h"
-#include "blade/case_file.h"
+#include "io/case_reader.h"
 #include "core/error.h"
 #include "io/analysis_report.h"
 #include "io/table_writer.h"
-#include "solve/analysis.h"
+#include "analysis/analysis.h"
 #include "solve/quasilinearization.h"
 #include "study/convergence.h"
 

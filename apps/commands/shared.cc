@@ -1,6 +1,6 @@
 #include "apps/commands/shared.h"
 
-#include "blade/case_file.h"
+#include "io/case_reader.h"
 #include "io/plot.h"
 
 namespace rotoraero {

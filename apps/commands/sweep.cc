@@ -5,7 +5,7 @@
 #include "apps/commands/commands.h"
 #include "apps/commands/exit_status.h"
 #include "apps/commands/shared.h"
-#include "blade/case_file.h"
+#include "io/case_reader.h"
 #include "io/progress.h"
 #include "io/sweep_spec.h"
 #include "io/table_writer.h"

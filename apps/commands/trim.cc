@@ -2,7 +2,7 @@
 #include "apps/commands/exit_status.h"
 #include "apps/commands/shared.h"
 #include "io/analysis_report.h"
-#include "solve/analysis.h"
+#include "analysis/analysis.h"
 
 namespace rotoraero {
 

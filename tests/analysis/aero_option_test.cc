@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "analysis/case.h"
-#include "blade/case_file.h"
+#include "io/case_reader.h"
 #include "core/error.h"
 
 namespace rotoraero {
