@@ -1,15 +1,19 @@
 cmake_minimum_required(VERSION 3.25)
 project(rotoraero VERSION 0.1.0 LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# C++20 comes with the libraries (cmake/RotoraeroPackage.cmake: target_compile_features).
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-option(ROTORAERO_BUILD_TESTS "Build the tests" ON)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(RotoraeroWarnings)  # ROTORAERO_WERROR, rotoraero_warnings()
+include(RotoraeroPackage)
+
+# BUILD_TESTING (CTest's option, ON by default) builds the tests.
+include(CTest)
 option(ROTORAERO_BUILD_BENCH "Build the benchmarks" ON)
 option(ROTORAERO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(ROTORAERO_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies SANITIZE)" OFF)
@@ -22,10 +26,15 @@ if(ROTORAERO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(SUNDIALS CONFIG REQUIRED)
+# The versions also required of a consumer of the installed package
+# (cmake/rotoraeroConfig.cmake.in). SUNDIALS 6: SUNContext and sunrealtype arrived in 6.0,
+# CVodeSetErrHandlerFn (solve/ode.cc) is gone in 7; SUNDIALS' version file accepts only
+# the same major version (Debian 12 has 6.4).
+set(ROTORAERO_EIGEN_VERSION 3.4)
+set(ROTORAERO_SUNDIALS_VERSION 6.0)
+find_package(Eigen3 ${ROTORAERO_EIGEN_VERSION} REQUIRED NO_MODULE)
+find_package(SUNDIALS ${ROTORAERO_SUNDIALS_VERSION} CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(tomlplusplus CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
@@ -66,8 +75,7 @@ endif()
 if(ROTORAERO_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
-if(ROTORAERO_BUILD_TESTS)
-  enable_testing()
+if(BUILD_TESTING)
   find_package(GTest CONFIG REQUIRED)
   add_subdirectory(tests)
   if(ROTORAERO_BUILD_PYTHON)
@@ -78,3 +86,9 @@ if(ROTORAERO_BUILD_BENCH)
   find_package(benchmark CONFIG REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# The package (installed layers, headers, CLI, cases, rotoraeroConfig.cmake) over the
+# layers src/CMakeLists.txt defines, then the warnings on every target of ours.
+get_directory_property(_layers DIRECTORY src DEFINITION ROTORAERO_LIBRARIES)
+rotoraero_package(LAYERS ${_layers})
+rotoraero_warnings_in(${PROJECT_SOURCE_DIR})

@@ -12,7 +12,9 @@ function(rotoraero_library name)
   add_library(rotoraero::${name} ALIAS rotoraero_${name})
 endfunction()
 
-foreach(lib core blade fem aero model solve io study)
+# The layers, lowest first (installed by cmake/RotoraeroPackage.cmake).
+set(ROTORAERO_LIBRARIES core blade fem aero model solve io study)
+foreach(lib ${ROTORAERO_LIBRARIES})
   rotoraero_library(${lib})
 endforeach()
 
