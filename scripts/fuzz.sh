@@ -4,13 +4,15 @@
 # corpus made of cases/*.toml, after replaying the regression inputs of
 # tests/fuzz/regressions/. Any crash, sanitizer report, uncaught exception or timeout
 # fails (exit != 0); the input that found it is left in build-fuzz/ (crash-*, timeout-*).
+# ROTORAERO_WERROR=ON makes warnings errors (CI).
 #   bash scripts/fuzz.sh [SECONDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-90}"
 bash scripts/install-deps.sh --fuzz
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
-      -DROTORAERO_FUZZ=ON -DROTORAERO_BUILD_TESTS=OFF -DROTORAERO_BUILD_BENCH=OFF >/dev/null
+      -DROTORAERO_FUZZ=ON -DBUILD_TESTING=OFF -DROTORAERO_BUILD_BENCH=OFF \
+      -DROTORAERO_WERROR="${ROTORAERO_WERROR:-OFF}" >/dev/null
 cmake --build build-fuzz -j "$(nproc)" --target case_fuzz
 fuzz=build-fuzz/tests/fuzz/case_fuzz
 seeds=build-fuzz/fuzz-seeds

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs dependencies, builds, and runs the whole test suite with ctest.
+# Installs dependencies, builds, and runs the whole test suite with ctest. Extra arguments
+# go to cmake (scripts/build.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/build.sh
+bash scripts/build.sh "$@"
 ctest --test-dir build --output-on-failure -j "$(nproc)"
