@@ -386,11 +386,11 @@ PYBIND11_MODULE(_core, m) {
           std::optional<Structure> s;
           Case c = Checked(pc, ModelCheck(CaseUse::kAnalysis, &s, &warning));
           name = c.name;
-          const double m = mu.value_or(c.flight.mu);
-          CheckAnalysisMu(c, m, "mu =");
+          const double at_mu = mu.value_or(c.flight.mu);
+          CheckAnalysisMu(c, at_mu, "mu =");
           r = std::make_shared<AnalysisResult>(c.model.type == ModelType::kRigidFlap
-                                                   ? AnalyzeRigidFlap(c, m)
-                                                   : Analyze(c, *s, m));
+                                                   ? AnalyzeRigidFlap(c, at_mu)
+                                                   : Analyze(c, *s, at_mu));
           if (s) {
             const std::string size = SizeWarning(c, *s);  // as the CLI, after the RK4 one
             if (!size.empty()) warning += (warning.empty() ? "" : "\n") + size;
