@@ -72,7 +72,8 @@ TEST(BoundsTest, StiffnessOnATargetedCaseIsBoundedAsAShape) {
 
 TEST(BoundsTest, AtMostAThousandElements) {
   std::string nodes = "blade.nodes=[0";
-  for (int i = 1; i <= 1001; ++i) nodes += "," + std::to_string(i / 1001.0);
+  // append, not "," + std::string: GCC 12 at -O3 reports a false -Wrestrict on that.
+  for (int i = 1; i <= 1001; ++i) nodes.append(",").append(std::to_string(i / 1001.0));
   nodes += "]";
   InputError e = Refused(BeamText(), {"blade.GJ=0.001", nodes});
   EXPECT_EQ(e.key(), "blade.nodes");

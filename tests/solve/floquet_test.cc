@@ -92,9 +92,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{Integrator::kAdams, FloquetAlgorithm::kNPass},
                       Case{Integrator::kRk4, FloquetAlgorithm::kSinglePass},
                       Case{Integrator::kRk4, FloquetAlgorithm::kNPass}),
-    [](const auto& info) {
-      return std::string(info.param.method == Integrator::kAdams ? "Adams" : "Rk4") +
-             (info.param.algorithm == FloquetAlgorithm::kSinglePass ? "SinglePass" : "NPass");
+    [](const auto& p) {
+      return std::string(p.param.method == Integrator::kAdams ? "Adams" : "Rk4") +
+             (p.param.algorithm == FloquetAlgorithm::kSinglePass ? "SinglePass" : "NPass");
     });
 
 TEST(FloquetTest, SinglePassEqualsNPass) {

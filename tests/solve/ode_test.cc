@@ -103,8 +103,8 @@ TEST_P(IntegratorTest, NonFiniteRightHandSideFails) {
 
 INSTANTIATE_TEST_SUITE_P(Methods, IntegratorTest,
                          ::testing::Values(Integrator::kAdams, Integrator::kRk4),
-                         [](const auto& info) {
-                           return info.param == Integrator::kAdams ? "Adams" : "Rk4";
+                         [](const auto& p) {
+                           return p.param == Integrator::kAdams ? "Adams" : "Rk4";
                          });
 
 TEST(Rk4Test, CountsFourEvaluationsPerStep) {

@@ -46,9 +46,9 @@ INSTANTIATE_TEST_SUITE_P(Baselines, PropagatorAccuracyTest,
                          ::testing::Values(Point{"stiff-inplane", 0.0}, Point{"stiff-inplane", 0.3},
                                            Point{"stiff-inplane", 0.5}, Point{"soft-inplane", 0.0},
                                            Point{"soft-inplane", 0.3}, Point{"soft-inplane", 0.5}),
-                         [](const auto& info) {
-                           return std::string(info.param.blade[1] == 't' ? "Stiff" : "Soft") +
-                                  "Mu" + std::to_string(static_cast<int>(info.param.mu * 10));
+                         [](const auto& p) {
+                           return std::string(p.param.blade[1] == 't' ? "Stiff" : "Soft") +
+                                  "Mu" + std::to_string(static_cast<int>(p.param.mu * 10));
                          });
 
 }  // namespace

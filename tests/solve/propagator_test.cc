@@ -86,7 +86,9 @@ TEST(PropagatorTest, LiouvilleDeterminantAndFourthOrder) {
     const FloquetResult r = MagnusFloquet(Hill, 2, K);
     const double err = (r.transition - reference).norm();
     // Fourth order: doubling K divides the error by about 16.
-    if (previous > 0.0) EXPECT_NEAR(previous / err, 16.0, 2.0) << K;
+    if (previous > 0.0) {
+      EXPECT_NEAR(previous / err, 16.0, 2.0) << K;
+    }
     previous = err;
   }
   // The independent reference: the Adams single pass at a tight tolerance.

@@ -64,8 +64,8 @@ TEST_P(QuasilinearizationMethodsTest, ConvergesToTheManufacturedSolution) {
 
 INSTANTIATE_TEST_SUITE_P(Methods, QuasilinearizationMethodsTest,
                          ::testing::Values(Integrator::kAdams, Integrator::kRk4),
-                         [](const auto& info) {
-                           return info.param == Integrator::kAdams ? "Adams" : "Rk4";
+                         [](const auto& p) {
+                           return p.param == Integrator::kAdams ? "Adams" : "Rk4";
                          });
 
 TEST(QuasilinearizationTest, ConvergesQuadratically) {
