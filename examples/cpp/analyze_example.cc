@@ -13,6 +13,7 @@
 #include <string>
 
 #include <rotoraero/blade/case_file.h>
+#include <rotoraero/core/constants.h>
 #include <rotoraero/core/error.h>
 #include <rotoraero/fem/structure.h>
 #include <rotoraero/solve/analysis.h>
@@ -20,8 +21,6 @@
 namespace {
 
 namespace ra = rotoraero;
-
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
 // The exponent with the largest real part (per rev).
 const ra::IdentifiedMode* LeastDamped(const ra::AnalysisResult& r) {
@@ -38,10 +37,11 @@ bool Print(const char* what, const ra::AnalysisResult& r) {
   }
   const ra::TrimResult& t = r.trim;
   std::printf("%s, mu = %.2f\n", what, r.mu);
-  std::printf("  trim: theta0 %.4f deg, theta1c %.4f deg, theta1s %.4f deg, alpha_R %.4f deg, "
-              "lambda %.5f (%d Newton steps)\n",
-              t.theta0 * kDeg, t.theta1c * kDeg, t.theta1s * kDeg, t.alpha_R * kDeg, t.lambda,
-              t.iterations);
+  std::printf(
+      "  trim: theta0 %.4f deg, theta1c %.4f deg, theta1s %.4f deg, alpha_R %.4f deg, "
+      "lambda %.5f (%d Newton steps)\n",
+      t.theta0 * ra::kRadToDeg, t.theta1c * ra::kRadToDeg, t.theta1s * ra::kRadToDeg,
+      t.alpha_R * ra::kRadToDeg, t.lambda, t.iterations);
   const ra::IdentifiedMode* m = LeastDamped(r);
   if (m == nullptr) {
     std::fprintf(stderr, "%s: no exponents\n", what);
