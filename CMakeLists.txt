@@ -89,6 +89,6 @@ endif()
 
 # The package (installed layers, headers, CLI, cases, rotoraeroConfig.cmake) over the
 # layers src/CMakeLists.txt defines, then the warnings on every target of ours.
-get_directory_property(_layers DIRECTORY src DEFINITION ROTORAERO_LIBRARIES)
+get_directory_property(_layers DIRECTORY src DEFINITION ROTORAERO_LAYERS)
 rotoraero_package(LAYERS ${_layers})
 rotoraero_warnings_in(${PROJECT_SOURCE_DIR})

@@ -1,9 +1,9 @@
-#include "core/error.h"
 #include "aero/factory.h"
 
 #include <stdexcept>
 
 #include "aero/quasi_steady.h"
+#include "core/error.h"
 
 namespace rotoraero {
 

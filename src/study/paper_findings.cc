@@ -35,12 +35,12 @@ std::vector<Claim> FigureClaims(const Run& r, const Figure& f) {
   };
   auto ratio_finding = [&](double v, const std::string& paper) {
     const double pp0 = r.TipPeakToPeak(0, f.tip_mu), pp = r.TipPeakToPeak(v, f.tip_mu);
-    const double q = pp / pp0;
+    const double ratio = pp / pp0;
     add(paper,
         fmt::format("peak-to-peak tip torsion {:.2f} deg at {} against {:.2f} deg with no offset "
                     "(x{:.2f}); at the opposite offset {:.2f} deg.",
-                    pp, OffsetTitle(r, v), pp0, q, r.TipPeakToPeak(-v, f.tip_mu)),
-        RatioVerdict(q));
+                    pp, OffsetTitle(r, v), pp0, ratio, r.TipPeakToPeak(-v, f.tip_mu)),
+        RatioVerdict(ratio));
   };
   switch (f.number) {
     case 4: {

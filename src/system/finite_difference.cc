@@ -1,10 +1,11 @@
-#include "core/error.h"
 #include "system/finite_difference.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "core/error.h"
 
 namespace rotoraero {
 

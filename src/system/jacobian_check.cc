@@ -1,4 +1,3 @@
-#include "core/error.h"
 #include "system/jacobian_check.h"
 
 #include <algorithm>
@@ -7,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/constants.h"
+#include "core/error.h"
 
 namespace rotoraero {
 

@@ -1,9 +1,9 @@
-#include "core/error.h"
 #include "system/periodic_system.h"
 
 #include <stdexcept>
 #include <string>
 
+#include "core/error.h"
 #include "system/finite_difference.h"
 
 namespace rotoraero {

@@ -39,8 +39,8 @@ Run Family(const std::string& key,
       SweepPointResult p;
       p.point.values = {{key, FormatDouble(x), x, 0}};
       p.result.mu = mu;
-      p.result.trim.converged = true;
-      p.result.response.converged = true;
+      p.result.trim.SetConverged("synthetic");
+      p.result.response.SetConverged("synthetic");
       for (const char* mode : {"lag1", "torsion1", "flap1"}) {
         IdentifiedMode m;
         m.label = mode;
@@ -123,7 +123,8 @@ TEST(PaperFindingsTest, Table1AgainstThePapersColumn) {
   v.spec.mu = {kTable1Mu};
   SweepPointResult p;
   p.result.mu = kTable1Mu;
-  p.result.trim.converged = p.result.response.converged = true;
+  p.result.trim.SetConverged("synthetic");
+  p.result.response.SetConverged("synthetic");
   for (const PaperExponent& e : kTable1) {
     IdentifiedMode m;
     m.label = e.mode;

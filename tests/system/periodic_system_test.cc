@@ -2,13 +2,12 @@
 // default central-difference Jacobians of a value-only model and the Jacobian checker.
 #include "system/periodic_system.h"
 
-#include "core/error.h"
-
 #include <cmath>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
 
+#include "core/error.h"
 #include "problems/textbook.h"
 #include "system/finite_difference.h"
 #include "system/jacobian_check.h"
