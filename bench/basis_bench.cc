@@ -21,8 +21,12 @@ void BM_AnalysisByBasis(benchmark::State& state) {
     benchmark::DoNotOptimize(r.modes.data());
   }
 }
-BENCHMARK(BM_AnalysisByBasis)->DenseRange(6, 12, 3)->ArgName("modes")
-    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_AnalysisByBasis)
+    ->DenseRange(6, 12, 3)
+    ->ArgName("modes")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 }  // namespace
 }  // namespace rotoraero

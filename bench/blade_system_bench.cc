@@ -19,8 +19,8 @@ struct Setup {
     c.solution.coordinates = coords;
     BladeSystemOptions o;
     o.jacobian = jac;
-    sys = MakeBladeSystem(c, s, {.theta0 = 0.14, .theta1c = 0.02, .theta1s = -0.06,
-                                 .mu = 0.3, .lambda = 0.02}, o);
+    sys = MakeBladeSystem(
+        c, s, {.theta0 = 0.14, .theta1c = 0.02, .theta1s = -0.06, .mu = 0.3, .lambda = 0.02}, o);
   }
 };
 

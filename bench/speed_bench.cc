@@ -22,7 +22,8 @@ std::string CasePath(const char* name) {
 
 void BM_ElasticDefault(benchmark::State& state) {
   Case c = LoadCase(CasePath("stiff-inplane"), {});
-  c.solution.method = state.range(0) == 0 ? SolutionMethod::kPropagator : SolutionMethod::kIntegrate;
+  c.solution.method =
+      state.range(0) == 0 ? SolutionMethod::kPropagator : SolutionMethod::kIntegrate;
   const Structure s = BuildStructure(c);
   for (auto _ : state) {
     AnalysisResult r = Analyze(c, s, 0.3);
@@ -30,8 +31,12 @@ void BM_ElasticDefault(benchmark::State& state) {
     benchmark::DoNotOptimize(r.modes.data());
   }
 }
-BENCHMARK(BM_ElasticDefault)->Arg(0)->Arg(1)->ArgName("integrate")
-    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_ElasticDefault)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("integrate")
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 void BM_Nodal(benchmark::State& state) {
   Case c = LoadCase(CasePath("stiff-inplane"), {"solution.coordinates=nodal"});
@@ -43,7 +48,12 @@ void BM_Nodal(benchmark::State& state) {
     benchmark::DoNotOptimize(r.modes.data());
   }
 }
-BENCHMARK(BM_Nodal)->Arg(0)->Arg(3)->ArgName("mu_x10")->Unit(benchmark::kSecond)->Iterations(1)
+BENCHMARK(BM_Nodal)
+    ->Arg(0)
+    ->Arg(3)
+    ->ArgName("mu_x10")
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
     ->Repetitions(3);
 
 void BM_RigidFlapSweep(benchmark::State& state) {
@@ -61,7 +71,12 @@ void BM_RigidFlapSweep(benchmark::State& state) {
     benchmark::DoNotOptimize(r.points.data());
   }
 }
-BENCHMARK(BM_RigidFlapSweep)->Arg(0)->Arg(1)->ArgName("integrate")->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_RigidFlapSweep)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("integrate")
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 }  // namespace
 }  // namespace rotoraero

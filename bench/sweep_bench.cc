@@ -20,11 +20,16 @@ void BM_Sweep(benchmark::State& state) {
     if (r.failed() > 0) state.SkipWithError("a point failed");
     points += static_cast<long>(r.points.size());
   }
-  state.counters["points_per_s"] = benchmark::Counter(static_cast<double>(points),
-                                                      benchmark::Counter::kIsRate);
+  state.counters["points_per_s"] =
+      benchmark::Counter(static_cast<double>(points), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Sweep)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kSecond)
-    ->UseRealTime()->MinTime(5.0);
+BENCHMARK(BM_Sweep)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->MinTime(5.0);
 
 }  // namespace
 }  // namespace rotoraero

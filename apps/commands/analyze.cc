@@ -3,14 +3,14 @@
 
 #include <fmt/format.h>
 
+#include "analysis/analysis.h"
 #include "apps/commands/commands.h"
 #include "apps/commands/exit_status.h"
 #include "apps/commands/shared.h"
-#include "io/case_reader.h"
 #include "core/error.h"
 #include "io/analysis_report.h"
+#include "io/case_reader.h"
 #include "io/table_writer.h"
-#include "analysis/analysis.h"
 #include "solve/quasilinearization.h"
 #include "study/convergence.h"
 
@@ -22,7 +22,8 @@ namespace {
 int BasisConvergenceCommand(const AnalyzeCommandOptions& o, const Case& c, double mu,
                             std::ostream& out) {
   if (c.model.type != ModelType::kElasticBlade)
-    throw InputError(o.input.case_file, "model.type", "--convergence needs the elastic-blade model");
+    throw InputError(o.input.case_file, "model.type",
+                     "--convergence needs the elastic-blade model");
   if (!o.output.empty()) throw InputError("--output: not available with --convergence");
   auto load = [&](const std::vector<std::string>& overrides) {
     std::vector<std::string> sets = o.input.sets;

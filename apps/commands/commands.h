@@ -56,15 +56,10 @@ struct PaperCommandOptions {
   bool plots = true;
 };
 
-int RunModesCommand(const ModesCommandOptions& options, std::ostream& out,
-                    std::ostream& err);
-int RunTrimCommand(const TrimCommandOptions& options, std::ostream& out,
-                   std::ostream& err);
-int RunAnalyzeCommand(const AnalyzeCommandOptions& options, std::ostream& out,
-                      std::ostream& err);
-int RunSweepCommand(const SweepCommandOptions& options, std::ostream& out,
-                    std::ostream& err);
-int RunPaperCommand(const PaperCommandOptions& options, std::ostream& out,
-                    std::ostream& err);
+int RunModesCommand(const ModesCommandOptions& options, std::ostream& out, std::ostream& err);
+int RunTrimCommand(const TrimCommandOptions& options, std::ostream& out, std::ostream& err);
+int RunAnalyzeCommand(const AnalyzeCommandOptions& options, std::ostream& out, std::ostream& err);
+int RunSweepCommand(const SweepCommandOptions& options, std::ostream& out, std::ostream& err);
+int RunPaperCommand(const PaperCommandOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace rotoraero

@@ -1,8 +1,8 @@
+#include "fem/modes.h"
 #include "apps/commands/commands.h"
 #include "apps/commands/exit_status.h"
 #include "apps/commands/shared.h"
 #include "core/constants.h"
-#include "fem/modes.h"
 
 namespace rotoraero {
 

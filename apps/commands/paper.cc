@@ -13,8 +13,8 @@ namespace rotoraero {
 
 int RunPaperCommand(const PaperCommandOptions& o, std::ostream& out, std::ostream& err) {
   return RunGuarded(err, [&] {
-    PaperOptions opt{.output = o.output, .items = ParsePaperItems(o.only), .jobs = o.jobs,
-                     .plots = o.plots};
+    PaperOptions opt{
+        .output = o.output, .items = ParsePaperItems(o.only), .jobs = o.jobs, .plots = o.plots};
     CheckOutputDirectory(o.output, "--output");
     Progress progress(PaperAnalysisCount(opt.items), "analyses");
     opt.on_point = [&](const std::string& label, bool ok) {

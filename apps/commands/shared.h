@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/commands/commands.h"
 #include "analysis/case.h"
+#include "apps/commands/commands.h"
 #include "fem/structure.h"
 #include "study/case_check.h"
 #include "study/sweep_output.h"

@@ -40,8 +40,8 @@ int RunSweepCommand(const SweepCommandOptions& o, std::ostream& out, std::ostrea
     };
     const SweepResult r = RunSweep(load, spec, opt);
     progress->Finish();
-    const SweepOutput files = WriteSweepOutput(o.output, base.name, spec, r,
-                                               {.plots = o.plots, .tip_mu = o.tip_mu});
+    const SweepOutput files =
+        WriteSweepOutput(o.output, base.name, spec, r, {.plots = o.plots, .tip_mu = o.tip_mu});
     if (o.input.format == "json") {
       out << JsonText(SweepJson(base.name, spec, r)) << "\n";
       WarnPlots(files.no_gnuplot, files.plot_warning, err);

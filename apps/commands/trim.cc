@@ -1,8 +1,8 @@
+#include "analysis/analysis.h"
 #include "apps/commands/commands.h"
 #include "apps/commands/exit_status.h"
 #include "apps/commands/shared.h"
 #include "io/analysis_report.h"
-#include "analysis/analysis.h"
 
 namespace rotoraero {
 

@@ -12,11 +12,11 @@
 #include <exception>
 #include <string>
 
-#include <rotoraero/io/case_reader.h>
+#include <rotoraero/analysis/analysis.h>
 #include <rotoraero/core/constants.h>
 #include <rotoraero/core/error.h>
 #include <rotoraero/fem/structure.h>
-#include <rotoraero/analysis/analysis.h>
+#include <rotoraero/io/case_reader.h>
 
 namespace {
 

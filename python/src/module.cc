@@ -17,6 +17,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/analysis.h"
 #include "core/constants.h"
 #include "core/error.h"
 #include "core/phase_timer.h"
@@ -27,7 +28,6 @@
 #include "io/modes_report.h"
 #include "io/sweep_spec.h"
 #include "io/table_writer.h"
-#include "analysis/analysis.h"
 #include "study/case_check.h"
 #include "study/sweep.h"
 #include "study/sweep_output.h"
@@ -190,10 +190,12 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("model",
                              [](const PyCase& c) {
                                return c.c.model.type == ModelType::kRigidFlap ? "rigid-flap"
-                                                                             : "elastic-blade";
+                                                                              : "elastic-blade";
                              })
       .def(py::pickle(
-          [](const PyCase& c) { return py::make_tuple(c.source.text, c.source.path, c.source.sets); },
+          [](const PyCase& c) {
+            return py::make_tuple(c.source.text, c.source.path, c.source.sets);
+          },
           [](const py::tuple& t) {
             auto c = std::make_shared<PyCase>();
             c->source = {t[0].cast<std::string>(), t[1].cast<std::string>(),
@@ -229,13 +231,13 @@ PYBIND11_MODULE(_core, m) {
         if (count < 1 || count > 100000)
           throw InputError(fmt::format("count = {}: must be in [1, 100000]", count));
         CheckNumber("collective_deg", collective_deg, -45.0, 45.0);
-        ModesReportOptions opt{.count = count, .uncoupled = uncoupled,
-                               .collective_deg = collective_deg};
+        ModesReportOptions opt{
+            .count = count, .uncoupled = uncoupled, .collective_deg = collective_deg};
         py::gil_scoped_release release;
         std::optional<Structure> s;
         Case c = Checked(pc, ElasticModelCheck(CaseUse::kModes, &s));
-        ModeSet set = ComputeModes(s->mesh, {.uncoupled = uncoupled,
-                                             .theta = collective_deg * kDegToRad});
+        ModeSet set =
+            ComputeModes(s->mesh, {.uncoupled = uncoupled, .theta = collective_deg * kDegToRad});
         return PyModes{Dump(ModesJson(c.name, *s, set, opt)), SizeWarning(c, *s)};
       },
       py::arg("case"), py::arg("count"), py::arg("uncoupled"), py::arg("collective_deg"));
@@ -249,9 +251,10 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("iterations", &TrimResult::iterations)
       .def_property_readonly("converged", [](const TrimResult& t) { return t.converged(); })
       .def_property_readonly(
-          "termination", [](const TrimResult& t) { return std::string(TerminationName(t.termination)); })
-      .def_property_readonly(
-          "reason", [](const TrimResult& t) { return std::string(ReasonName(t.reason)); })
+          "termination",
+          [](const TrimResult& t) { return std::string(TerminationName(t.termination)); })
+      .def_property_readonly("reason",
+                             [](const TrimResult& t) { return std::string(ReasonName(t.reason)); })
       .def_property_readonly("residuals",
                              [](const TrimResult& t) { return Eigen::VectorXd(t.residuals); })
       .def_property_readonly("residual_history",
@@ -316,11 +319,13 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("mu", [](const PyAnalysis& a) { return a.r->mu; })
       .def_property_readonly("ok", [](const PyAnalysis& a) { return a.r->ok(); })
       .def_property_readonly("failure", [](const PyAnalysis& a) { return a.r->failure; })
+      .def_property_readonly("termination",
+                             [](const PyAnalysis& a) {
+                               return std::string(TerminationName(a.r->status().termination));
+                             })
       .def_property_readonly(
-          "termination",
-          [](const PyAnalysis& a) { return std::string(TerminationName(a.r->status().termination)); })
-      .def_property_readonly(
-          "reason", [](const PyAnalysis& a) { return std::string(ReasonName(a.r->status().reason)); })
+          "reason",
+          [](const PyAnalysis& a) { return std::string(ReasonName(a.r->status().reason)); })
       .def_property_readonly("trim", [](const PyAnalysis& a) { return a.r->trim; })
       .def_property_readonly("modes", [](const PyAnalysis& a) { return a.r->modes; })
       .def_property_readonly("psi_deg", [](const PyAnalysis& a) { return Array(a.r->tip.psi_deg); })
@@ -330,7 +335,8 @@ PYBIND11_MODULE(_core, m) {
                              [](const PyAnalysis& a) { return Array(a.r->tip.torsion_deg); })
       .def_property_readonly("trace_sum_exponents",
                              [](const PyAnalysis& a) { return a.r->trace.sum_exponents; })
-      .def_property_readonly("trace_mean", [](const PyAnalysis& a) { return a.r->trace.mean_trace; })
+      .def_property_readonly("trace_mean",
+                             [](const PyAnalysis& a) { return a.r->trace.mean_trace; })
       .def_property_readonly("response_converged",
                              [](const PyAnalysis& a) { return a.r->response.converged(); })
       .def_property_readonly("response_message",
@@ -341,8 +347,9 @@ PYBIND11_MODULE(_core, m) {
                                for (const auto& it : a.r->response.history) l.append(Iteration(it));
                                return l;
                              })
-      .def_property_readonly("floquet_exponents",
-                             [](const PyAnalysis& a) { return Exponents(a.r->response.floquet.exponents); })
+      .def_property_readonly(
+          "floquet_exponents",
+          [](const PyAnalysis& a) { return Exponents(a.r->response.floquet.exponents); })
       .def_property_readonly("transition",
                              [](const PyAnalysis& a) { return a.r->response.floquet.transition; })
       .def_property_readonly("phase_seconds",
@@ -361,8 +368,8 @@ PYBIND11_MODULE(_core, m) {
                                  d["label"] = b.label;
                                  d["type"] = b.type;
                                  d["frequency"] = b.frequency;
-                                 d["energy"] = py::make_tuple(b.energy_flap, b.energy_lag,
-                                                              b.energy_torsion);
+                                 d["energy"] =
+                                     py::make_tuple(b.energy_flap, b.energy_lag, b.energy_torsion);
                                  d["shape"] = b.shape;
                                  l.append(d);
                                }
@@ -375,8 +382,9 @@ PYBIND11_MODULE(_core, m) {
           [](const PyAnalysis& a, const std::vector<double>& psi_deg) {
             const PeriodicInterpolant& q = a.r->response.response;
             if (q.empty())
-              throw InputError("states: no periodic response in this result (a failed "
-                               "analysis, or a point of a distributed sweep)");
+              throw InputError(
+                  "states: no periodic response in this result (a failed "
+                  "analysis, or a point of a distributed sweep)");
             Eigen::MatrixXd out(psi_deg.size(), q.dimension());
             Eigen::VectorXd x;
             for (size_t i = 0; i < psi_deg.size(); ++i) {
@@ -462,8 +470,9 @@ PYBIND11_MODULE(_core, m) {
               if (p.status == PlotStatus::kOk) files.push_back(p.png.string());
             std::string warning;
             if (out.no_gnuplot)
-              warning = "gnuplot not found: data and plot scripts (.gp) written, no images "
-                        "(apt-get install gnuplot-nox)";
+              warning =
+                  "gnuplot not found: data and plot scripts (.gp) written, no images "
+                  "(apt-get install gnuplot-nox)";
             else
               warning = out.plot_warning;
             return py::make_tuple(files, warning);
@@ -471,12 +480,14 @@ PYBIND11_MODULE(_core, m) {
           py::arg("dir"), py::arg("plots"), py::arg("tip_mu"));
 
   m.def("format_value", &FormatOverrideValue, py::arg("value"));
-  m.def("check_output_directory", [](const std::string& dir) { CheckOutputDirectory(dir, "output"); });
+  m.def("check_output_directory",
+        [](const std::string& dir) { CheckOutputDirectory(dir, "output"); });
 
   m.def(
       "run_sweep",
       [](const PyCase& pc, const SweepSpec& spec, int jobs, bool track, int tip_points) {
-        if (jobs < 0 || jobs > 256) throw InputError(fmt::format("jobs = {}: must be in [0, 256]", jobs));
+        if (jobs < 0 || jobs > 256)
+          throw InputError(fmt::format("jobs = {}: must be in [0, 256]", jobs));
         auto r = std::make_shared<SweepResult>();
         std::string warning;
         {
@@ -557,8 +568,8 @@ PYBIND11_MODULE(_core, m) {
           p.point.index = index;
           p.input = LoadSweepPointCase({text, path, sets}, overrides);
           std::string error;
-          std::shared_ptr<const Structure> s = LineStructure(text, path, sets, overrides,
-                                                             p.input, &error);
+          std::shared_ptr<const Structure> s =
+              LineStructure(text, path, sets, overrides, p.input, &error);
           EvaluateSweepPoint(&p, s.get(), error, tip_points);
           bytes = SerializeSweepPoint(p);
         }

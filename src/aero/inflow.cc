@@ -54,8 +54,10 @@ InflowSolution SolveGlauertInflow(double thrust_coefficient, double mu, double a
     throw InputError("Glauert inflow: advance ratio mu must be finite and >= 0, got " + Num(mu));
   }
   if (!std::isfinite(alpha_R) || std::abs(alpha_R) >= 0.5 * kPi) {
-    throw InputError("Glauert inflow: rotor angle of attack alpha_R must be in (-pi/2, pi/2) "
-                     "rad, got " + Num(alpha_R));
+    throw InputError(
+        "Glauert inflow: rotor angle of attack alpha_R must be in (-pi/2, pi/2) "
+        "rad, got " +
+        Num(alpha_R));
   }
   InflowSolution s;
   if (mu == 0.0) {
@@ -66,9 +68,11 @@ InflowSolution SolveGlauertInflow(double thrust_coefficient, double mu, double a
   }
   const Momentum p{thrust_coefficient, mu, mu * std::tan(alpha_R)};
   if (HasSeveralRoots(p)) {
-    throw InputError("Glauert inflow: momentum theory has several solutions (vortex-ring "
-                     "state) at C_T = " + Num(thrust_coefficient) + ", mu = " + Num(mu) +
-                     ", alpha_R = " + Num(alpha_R) + " rad; it does not apply there");
+    throw InputError(
+        "Glauert inflow: momentum theory has several solutions (vortex-ring "
+        "state) at C_T = " +
+        Num(thrust_coefficient) + ", mu = " + Num(mu) + ", alpha_R = " + Num(alpha_R) +
+        " rad; it does not apply there");
   }
   // 0 < lambda_i <= C_T / (2 mu) brackets the root; so does lambda_i <= max(2 |m|,
   // sqrt(C_T)) (if lambda_i >= 2 |m| then |lambda| >= lambda_i / 2), which keeps the
@@ -78,8 +82,8 @@ InflowSolution SolveGlauertInflow(double thrust_coefficient, double mu, double a
                                     std::max(2.0 * std::abs(p.m), std::sqrt(thrust_coefficient)));
   const double scale = std::max({thrust_coefficient, std::abs(lo), std::abs(hi), 1e-300});
   // Newton from hi, safeguarded by bisection (G is increasing where it crosses zero).
-  const RootOptions o{.f_tolerance = 1e-15 * scale, .x_tolerance = 4e-16 * scale,
-                      .max_iterations = 200};
+  const RootOptions o{
+      .f_tolerance = 1e-15 * scale, .x_tolerance = 4e-16 * scale, .max_iterations = 200};
   const RootResult r = FindRootNewton([&p](double l) { return p.G(l); },
                                       [&p](double l) { return p.DG(l); }, lo, hi, hi, o);
   s.iterations = r.iterations;

@@ -22,14 +22,13 @@ template <class T>
 T GlauertResidual(const T& lambda, const T& thrust_coefficient, double mu, const T& alpha_R) {
   using std::sqrt;
   using std::tan;
-  return lambda + mu * tan(alpha_R) -
-         thrust_coefficient / (2.0 * sqrt(mu * mu + lambda * lambda));
+  return lambda + mu * tan(alpha_R) - thrust_coefficient / (2.0 * sqrt(mu * mu + lambda * lambda));
 }
 
 struct InflowSolution {
-  double lambda = 0.0;    // total inflow ratio, positive down through the disk
-  double induced = 0.0;   // lambda_i = lambda + mu tan(alpha_R)
-  int iterations = 0;     // safeguarded Newton steps taken (0 in hover: closed form)
+  double lambda = 0.0;   // total inflow ratio, positive down through the disk
+  double induced = 0.0;  // lambda_i = lambda + mu tan(alpha_R)
+  int iterations = 0;    // safeguarded Newton steps taken (0 in hover: closed form)
 };
 
 // Solves the momentum relation for lambda, given C_T >= 0, mu >= 0 and

@@ -12,8 +12,7 @@ namespace {
 
 void RequireFinite(double value, const std::string& name) {
   if (!std::isfinite(value)) {
-    throw InputError("QuasiSteadyAero: " + name + " must be finite, got " +
-                     std::to_string(value));
+    throw InputError("QuasiSteadyAero: " + name + " must be finite, got " + std::to_string(value));
   }
 }
 

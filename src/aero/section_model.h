@@ -25,20 +25,20 @@ namespace rotoraero {
 // or Ad (for exact Jacobians).
 template <class T>
 struct SectionKinematics {
-  T u_R;        // radial (spanwise) component
-  T u_T;        // chordwise component, positive from leading edge towards trailing edge
-                // (i.e. the usual U_T, air coming at the leading edge)
-  T u_P;        // component normal to the chord, positive downward through the section
-                // (the usual U_P: air coming from above gives positive u_P)
-  T pitch_rate;     // the section's angular velocity about the elastic axis e_xi in
-                    // inertial space: d(theta + phi)/dpsi plus the hub rotation carried
-                    // by a coned or flapped section, ~ sin(beta_p + w') (docs/theory.md
-                    // Eq. (K1))
-  T u_P_dot;        // d(u_P)/dpsi, the total derivative of the section-frame component
-                    // (it includes the frame's rotation, e.g. -u_T d(theta)/dpsi), for the
-                    // noncirculatory terms
-  T pitch_accel;    // d(pitch_rate)/dpsi
-  double r;         // spanwise station from the rotation axis (nondimensional)
+  T u_R;          // radial (spanwise) component
+  T u_T;          // chordwise component, positive from leading edge towards trailing edge
+                  // (i.e. the usual U_T, air coming at the leading edge)
+  T u_P;          // component normal to the chord, positive downward through the section
+                  // (the usual U_P: air coming from above gives positive u_P)
+  T pitch_rate;   // the section's angular velocity about the elastic axis e_xi in
+                  // inertial space: d(theta + phi)/dpsi plus the hub rotation carried
+                  // by a coned or flapped section, ~ sin(beta_p + w') (docs/theory.md
+                  // Eq. (K1))
+  T u_P_dot;      // d(u_P)/dpsi, the total derivative of the section-frame component
+                  // (it includes the frame's rotation, e.g. -u_T d(theta)/dpsi), for the
+                  // noncirculatory terms
+  T pitch_accel;  // d(pitch_rate)/dpsi
+  double r;       // spanwise station from the rotation axis (nondimensional)
   // The section's aerodynamic states (SectionModel::num_states() of them); null for a
   // model without states.
   const T* states = nullptr;
@@ -66,8 +66,8 @@ class SectionModel {
   // air_density = rho R^2 / m0 (rho dimensional), = gamma (I_b / (m0 R^3)) / (a c / R)
   // from the Lock number (AirDensityFromLockNumber, aero/quasi_steady.h); zero gives
   // exactly zero loads. See docs/theory.md, "Section aerodynamics".
-  virtual SectionLoads<double> Loads(const SectionKinematics<double>& k,
-                                     const SectionGeometry& g, double air_density) const = 0;
+  virtual SectionLoads<double> Loads(const SectionKinematics<double>& k, const SectionGeometry& g,
+                                     double air_density) const = 0;
   virtual SectionLoads<Ad> Loads(const SectionKinematics<Ad>& k, const SectionGeometry& g,
                                  double air_density) const = 0;
 

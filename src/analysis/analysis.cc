@@ -35,8 +35,11 @@ bool TakeTrim(TrimResult trim, double mu, AnalysisResult* r) {
     r->failure = "trim: " + r->trim.message;
     return false;
   }
-  r->point = {.theta0 = r->trim.theta0, .theta1c = r->trim.theta1c,
-              .theta1s = r->trim.theta1s, .mu = mu, .lambda = r->trim.lambda};
+  r->point = {.theta0 = r->trim.theta0,
+              .theta1c = r->trim.theta1c,
+              .theta1s = r->trim.theta1s,
+              .mu = mu,
+              .lambda = r->trim.lambda};
   return true;
 }
 
@@ -60,8 +63,11 @@ PeriodicResponse ResponseOf(const QuasilinearizationReport& r) {
 }
 
 OperatingPoint PointOf(const TrimVector& x, double mu) {
-  return {.theta0 = x(kTrimTheta0), .theta1c = x(kTrimTheta1c), .theta1s = x(kTrimTheta1s),
-          .mu = mu, .lambda = x(kTrimLambda)};
+  return {.theta0 = x(kTrimTheta0),
+          .theta1c = x(kTrimTheta1c),
+          .theta1s = x(kTrimTheta1s),
+          .mu = mu,
+          .lambda = x(kTrimLambda)};
 }
 
 // Fills the trim's loads with the analysed model's own (types other than propulsive).
@@ -72,8 +78,8 @@ void TrimLoadsFromResponse(AnalysisResult* r) {
                                r->trim.hub.h_force * std::sin(r->trim.alpha_R);
 }
 
-void AnalyzeElastic(const Case& c, const Structure& s, double mu,
-                    const AnalysisOptions& options, AnalysisResult* out) {
+void AnalyzeElastic(const Case& c, const Structure& s, double mu, const AnalysisOptions& options,
+                    AnalysisResult* out) {
   AnalysisResult& r = *out;
   r.mu = mu;
   r.trim_type = c.trim.type;
@@ -95,8 +101,7 @@ void AnalyzeElastic(const Case& c, const Structure& s, double mu,
   // Modes at the (starting) collective (Celi & Friedmann), then the blade system. A
   // response trim keeps this basis, so that the reported response is the one trimmed.
   auto system = InPhase(Phase::kModes, [&] {
-    return MakeBladeSystem(c, s, PointOf(start, mu), SystemOptionsFrom(c.solution),
-                           &r.basis_modes);
+    return MakeBladeSystem(c, s, PointOf(start, mu), SystemOptionsFrom(c.solution), &r.basis_modes);
   });
   const Mesh& mesh = s.mesh;
   const double tip = mesh.length();
@@ -163,8 +168,10 @@ void AnalyzeRigid(const Case& c, double mu, AnalysisResult* out) {
   Case at = c;
   at.flight.mu = mu;
   auto controls = [](const TrimVector& x) {
-    return RigidFlapControls{.theta0 = x(kTrimTheta0), .theta1c = x(kTrimTheta1c),
-                             .theta1s = x(kTrimTheta1s), .twist = 0.0,
+    return RigidFlapControls{.theta0 = x(kTrimTheta0),
+                             .theta1c = x(kTrimTheta1c),
+                             .theta1s = x(kTrimTheta1s),
+                             .twist = 0.0,
                              .inflow = x(kTrimLambda)};
   };
   if (c.trim.type == TrimType::kPropulsive) {
@@ -242,7 +249,8 @@ AnalysisResult AnalyzeRigidFlap(const Case& c, double mu) {
   if (c.trim.type == TrimType::kCoupled && !(c.model.flap_frequency > 1.0))
     throw InputError(c.source, "model.flap_frequency",
                      "trim.type = \"coupled\" trims hub moments and needs a flap spring: must be "
-                     "> 1 per rev, got " + Num(c.model.flap_frequency));
+                     "> 1 per rev, got " +
+                         Num(c.model.flap_frequency));
   AnalysisResult r;
   PhaseProfiler profiler;
   AnalyzeRigid(c, mu, &r);

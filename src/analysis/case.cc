@@ -24,7 +24,9 @@ BladeSystemOptions SystemOptionsFrom(const SolutionOptions& o) {
 }
 
 BasisOptions BasisOptionsFrom(const SolutionOptions& o) {
-  return {.basis = o.basis, .modes = o.modes, .modes_per_dof = o.modes_per_dof,
+  return {.basis = o.basis,
+          .modes = o.modes,
+          .modes_per_dof = o.modes_per_dof,
           .coordinates = o.coordinates};
 }
 
@@ -38,8 +40,7 @@ std::unique_ptr<BladeSystem> MakeBladeSystem(const Case& c, const Structure& s,
                                              const OperatingPoint& point,
                                              const BladeSystemOptions& options,
                                              std::vector<Mode>* chosen) {
-  return MakeBladeSystem(s, c.rotor, c.aero, BasisOptionsFrom(c.solution), point, options,
-                         chosen);
+  return MakeBladeSystem(s, c.rotor, c.aero, BasisOptionsFrom(c.solution), point, options, chosen);
 }
 
 RigidFlapParameters RigidFlapParametersOf(const Case& c, const RigidFlapControls& controls) {

@@ -57,8 +57,8 @@ class ResponseTrimEquations : public TrimEquations {
     if (!ResponseConverged(e.response)) {
       failure_ = "the periodic response at theta0 " + Num(x(kTrimTheta0) * kRadToDeg) +
                  " theta1c " + Num(x(kTrimTheta1c) * kRadToDeg) + " theta1s " +
-                 Num(x(kTrimTheta1s) * kRadToDeg) + " deg, lambda " + Num(x(kTrimLambda)) +
-                 ": " + e.response.message;
+                 Num(x(kTrimTheta1s) * kRadToDeg) + " deg, lambda " + Num(x(kTrimLambda)) + ": " +
+                 e.response.message;
       return TrimVector::Constant(std::numeric_limits<double>::quiet_NaN());
     }
     warm_ = e.response.response;
@@ -107,8 +107,8 @@ TrimResult TrimPropulsive(const PropulsiveTrimTarget& target, const HubLoadsFunc
   return result;
 }
 
-TrimResult TrimRigidBlade(const RigidBladeRotor& rotor, double mu,
-                          const TrimSolverOptions& options, const TrimVector* initial) {
+TrimResult TrimRigidBlade(const RigidBladeRotor& rotor, double mu, const TrimSolverOptions& options,
+                          const TrimVector* initial) {
   const RigidBladeTrimEquations equations(rotor, mu);
   TrimResult result =
       SolveTrim(equations, initial ? *initial : RigidBladeInitialGuess(rotor, mu), options);
@@ -151,7 +151,7 @@ TrimResult TrimCase(const Case& c, const Structure& s, double mu) {
 // e.g. flap1 in hover) have not.
 bool ResponseConverged(const QuasilinearizationReport& r) {
   return r.converged() || (!r.history.empty() && !r.response.empty() &&
-                         r.history.back().response_change < kCoupledResponseTolerance);
+                           r.history.back().response_change < kCoupledResponseTolerance);
 }
 
 QuasilinearizationOptions CoupledResponseOptions(const SolutionOptions& s) {
@@ -161,7 +161,9 @@ QuasilinearizationOptions CoupledResponseOptions(const SolutionOptions& s) {
 }
 
 HubLoads MeanLoads(const RotorHubLoads& h) {
-  return {.thrust = h.mean.CT, .h_force = h.mean.CH, .pitch_moment = h.mean.CMy,
+  return {.thrust = h.mean.CT,
+          .h_force = h.mean.CH,
+          .pitch_moment = h.mean.CMy,
           .roll_moment = h.mean.CMx};
 }
 
@@ -187,7 +189,8 @@ TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
     name = "coupled trim";
     const PropulsiveTrimTarget target{mu, ct_target, c.rotor.flat_plate_area};
     rows = [target](const TrimVector& x, const CoupledEvaluation& e) {
-      if (!e.loads.available) return TrimVector::Constant(std::numeric_limits<double>::quiet_NaN()).eval();
+      if (!e.loads.available)
+        return TrimVector::Constant(std::numeric_limits<double>::quiet_NaN()).eval();
       return PropulsiveTrimResidual(target, x, MeanLoads(e.loads));
     };
   } else if (type == TrimType::kWindTunnel) {
@@ -238,8 +241,8 @@ TrimVector ResponseTrimStart(const Case& c, double mu, const TrimResult* rigid,
   x = ControlGuess(c, x);
   if (c.trim.type != TrimType::kCoupled) {
     x(kTrimAlphaR) = c.controls.shaft_deg.value_or(0.0) * kDegToRad;
-    x(kTrimLambda) = c.controls.lambda.value_or(
-        GlauertInflow(c.rotor.thrust_coefficient, mu, x(kTrimAlphaR)));
+    x(kTrimLambda) =
+        c.controls.lambda.value_or(GlauertInflow(c.rotor.thrust_coefficient, mu, x(kTrimAlphaR)));
   }
   return x;
 }

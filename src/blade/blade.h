@@ -1,6 +1,7 @@
 // The physical data of a rotor case: blade, rotor and flight condition (the options of
-// an analysis are in analysis/case.h; docs/case-file.md). Everything is nondimensional as in Celi & Friedmann (1988): lengths by the rotor
-// radius R, time by 1/Omega (so frequencies are per rev), mass per length by m0.
+// an analysis are in analysis/case.h; docs/case-file.md). Everything is nondimensional as in Celi &
+// Friedmann (1988): lengths by the rotor radius R, time by 1/Omega (so frequencies are per rev),
+// mass per length by m0.
 #pragma once
 
 #include <optional>
@@ -30,12 +31,12 @@ struct BladeProperties {
   // Tensile (area) radius of gyration about the elastic axis / R, for the tension-torsion
   // (trapeze) stiffness N kA^2 (Hodges & Dowell 1974); 0 omits it, as [CF88] does.
   Distribution kA{0.0};
-  Distribution x_I{0.0};      // centre of mass ahead of the elastic axis, in chords
-  Distribution x_A{0.0};      // aerodynamic centre ahead of the elastic axis, in chords
+  Distribution x_I{0.0};        // centre of mass ahead of the elastic axis, in chords
+  Distribution x_A{0.0};        // aerodynamic centre ahead of the elastic axis, in chords
   Distribution twist_deg{0.0};  // built-in twist, degrees, added to the root pitch
-  double chord = 0.05498;     // c / R
-  double root_offset = 0.0;   // e / R: distance from the rotation axis to the blade root
-  double precone_deg = 0.0;   // beta_p, degrees
+  double chord = 0.05498;       // c / R
+  double root_offset = 0.0;     // e / R: distance from the rotation axis to the blade root
+  double precone_deg = 0.0;     // beta_p, degrees
   // Element nodes as fractions of the blade length (from root 0 to tip 1).
   std::vector<double> nodes{0.0, 0.225, 0.45, 0.675, 0.9, 1.0};
   FrequencyTargets targets;
@@ -44,13 +45,13 @@ struct BladeProperties {
 // [rotor]
 struct RotorProperties {
   int blades = 4;
-  double lock_number = 5.5;          // gamma = rho a c R^4 / I_b
-  double solidity = 0.07;            // sigma = b c / (pi R)
-  double thrust_coefficient = 0.005; // C_T (trim target)
-  double lift_slope = 6.2832;        // a, per radian
-  double drag_coefficient = 0.01;    // profile drag C_d0
-  double flat_plate_area = 0.01;     // f / (pi R^2), equivalent parasite area
-  double moment_coefficient = 0.0;   // C_m0 about the aerodynamic centre
+  double lock_number = 5.5;           // gamma = rho a c R^4 / I_b
+  double solidity = 0.07;             // sigma = b c / (pi R)
+  double thrust_coefficient = 0.005;  // C_T (trim target)
+  double lift_slope = 6.2832;         // a, per radian
+  double drag_coefficient = 0.01;     // profile drag C_d0
+  double flat_plate_area = 0.01;      // f / (pi R^2), equivalent parasite area
+  double moment_coefficient = 0.0;    // C_m0 about the aerodynamic centre
 };
 
 // [flight]

@@ -26,7 +26,9 @@ class InputError : public std::runtime_error {
   // `where` is "file" or "file:line"; `key` the dotted key ("blade.x_I").
   InputError(const std::string& where, const std::string& key, const std::string& message)
       : std::runtime_error(Format(where, key, message)),
-        where_(where), key_(key), message_(message) {}
+        where_(where),
+        key_(key),
+        message_(message) {}
   explicit InputError(const std::string& message)
       : std::runtime_error(message), message_(message) {}
 
@@ -65,8 +67,8 @@ class UsageError : public std::logic_error {
 };
 
 [[noreturn]] inline void AssertFail(const char* expr, const char* file, int line) {
-  std::fprintf(stderr, "rotoraero: internal error: assertion '%s' failed at %s:%d\n", expr,
-               file, line);
+  std::fprintf(stderr, "rotoraero: internal error: assertion '%s' failed at %s:%d\n", expr, file,
+               line);
   std::abort();
 }
 

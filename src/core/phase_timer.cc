@@ -8,14 +8,22 @@ thread_local PhaseProfiler* t_profiler = nullptr;
 
 std::string_view PhaseName(Phase p) {
   switch (p) {
-    case Phase::kOther: return "other";
-    case Phase::kTrim: return "trim";
-    case Phase::kModes: return "modes";
-    case Phase::kStructural: return "structural and inertia";
-    case Phase::kAerodynamic: return "aerodynamic";
-    case Phase::kProjection: return "modal projection";
-    case Phase::kSolver: return "ODE and Floquet";
-    case Phase::kCount: break;
+    case Phase::kOther:
+      return "other";
+    case Phase::kTrim:
+      return "trim";
+    case Phase::kModes:
+      return "modes";
+    case Phase::kStructural:
+      return "structural and inertia";
+    case Phase::kAerodynamic:
+      return "aerodynamic";
+    case Phase::kProjection:
+      return "modal projection";
+    case Phase::kSolver:
+      return "ODE and Floquet";
+    case Phase::kCount:
+      break;
   }
   return "?";
 }

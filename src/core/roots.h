@@ -54,7 +54,9 @@ RootResult Bracketed(const F& f, const DF* df, double a, double b, std::optional
   if (!std::isfinite(fa) || !std::isfinite(fb) || (fa < 0.0) == (fb < 0.0))
     return done(std::nan(""), RootStatus::kNoSignChange);
   int side = 0;  // which end the last step replaced (-1: a, +1: b), for Illinois
-  auto narrow = [&] { return b - a <= o.x_tolerance + o.x_relative * std::max(std::abs(a), std::abs(b)); };
+  auto narrow = [&] {
+    return b - a <= o.x_tolerance + o.x_relative * std::max(std::abs(a), std::abs(b));
+  };
   // The next point from x (with f(x) = fx) inside (a, b).
   auto step = [&](double x, double fx) {
     double next;

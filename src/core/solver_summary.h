@@ -30,23 +30,34 @@ enum class TerminationReason {
 // snake_case names, as in the JSON output ("converged", "not_converged", "failed").
 constexpr std::string_view TerminationName(Termination t) {
   switch (t) {
-    case Termination::kConverged: return "converged";
-    case Termination::kNotConverged: return "not_converged";
-    case Termination::kFailed: return "failed";
+    case Termination::kConverged:
+      return "converged";
+    case Termination::kNotConverged:
+      return "not_converged";
+    case Termination::kFailed:
+      return "failed";
   }
   return "unknown";
 }
 
 constexpr std::string_view ReasonName(TerminationReason r) {
   switch (r) {
-    case TerminationReason::kNone: return "none";
-    case TerminationReason::kNotRun: return "not_run";
-    case TerminationReason::kIterationLimit: return "iteration_limit";
-    case TerminationReason::kStalled: return "stalled";
-    case TerminationReason::kIntegratorFailure: return "integrator_failure";
-    case TerminationReason::kSingularMatrix: return "singular_matrix";
-    case TerminationReason::kEigensolverFailure: return "eigensolver_failure";
-    case TerminationReason::kNonFinite: return "non_finite";
+    case TerminationReason::kNone:
+      return "none";
+    case TerminationReason::kNotRun:
+      return "not_run";
+    case TerminationReason::kIterationLimit:
+      return "iteration_limit";
+    case TerminationReason::kStalled:
+      return "stalled";
+    case TerminationReason::kIntegratorFailure:
+      return "integrator_failure";
+    case TerminationReason::kSingularMatrix:
+      return "singular_matrix";
+    case TerminationReason::kEigensolverFailure:
+      return "eigensolver_failure";
+    case TerminationReason::kNonFinite:
+      return "non_finite";
   }
   return "unknown";
 }

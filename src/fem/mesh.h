@@ -16,8 +16,8 @@ namespace rotoraero {
 
 // The eight section fields the blade equations need at a spanwise station; ' = d/dx.
 enum Field : int { kV = 0, kV1, kV2, kW, kW1, kW2, kPhi, kPhi1, kNumFields };
-inline constexpr std::array<const char*, kNumFields> kFieldNames = {
-    "v", "v'", "v''", "w", "w'", "w''", "phi", "phi'"};
+inline constexpr std::array<const char*, kNumFields> kFieldNames = {"v",  "v'",  "v''", "w",
+                                                                    "w'", "w''", "phi", "phi'"};
 
 enum class DofType { kFlap, kLag, kTorsion };
 

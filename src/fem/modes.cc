@@ -21,9 +21,12 @@ constexpr const char* kIllConditionedHint =
 
 const char* TypeName(DofType t) {
   switch (t) {
-    case DofType::kFlap: return "flap";
-    case DofType::kLag: return "lag";
-    default: return "torsion";
+    case DofType::kFlap:
+      return "flap";
+    case DofType::kLag:
+      return "lag";
+    default:
+      return "torsion";
   }
 }
 
@@ -69,9 +72,8 @@ std::vector<Mode> Solve(const Mesh& mesh, const LinearOperators& ops,
 SymmetricDefiniteSolver SolveSymmetricDefinite(const Eigen::MatrixXd& k, const Eigen::MatrixXd& m,
                                                bool vectors, const std::string& key) {
   if (!k.allFinite() || !m.allFinite()) {
-    throw InputError("", key,
-                     std::string("the stiffness or mass matrix is not finite: ") +
-                         kIllConditionedHint);
+    throw InputError(
+        "", key, std::string("the stiffness or mass matrix is not finite: ") + kIllConditionedHint);
   }
   SymmetricDefiniteSolver es;
   es.compute(k, m, vectors ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
@@ -82,9 +84,8 @@ SymmetricDefiniteSolver SolveSymmetricDefinite(const Eigen::MatrixXd& k, const E
                          kIllConditionedHint);
   }
   if (!es.eigenvalues().allFinite() || (vectors && !es.eigenvectors().allFinite())) {
-    throw InputError("", key,
-                     std::string("the eigenproblem gave non-finite values: ") +
-                         kIllConditionedHint);
+    throw InputError(
+        "", key, std::string("the eigenproblem gave non-finite values: ") + kIllConditionedHint);
   }
   return es;
 }

@@ -1,8 +1,8 @@
 #include "fem/targets.h"
 
+#include <fmt/format.h>
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "core/error.h"
 #include "core/roots.h"
@@ -54,8 +54,8 @@ Distribution Shape(const Distribution& d) {
 
 }  // namespace
 
-UncoupledFundamentals ComputeUncoupledFundamentals(const BladeProperties& blade,
-                                                   int gauss_points, int elements) {
+UncoupledFundamentals ComputeUncoupledFundamentals(const BladeProperties& blade, int gauss_points,
+                                                   int elements) {
   Mesh mesh(ReferenceBlade(blade, elements), gauss_points);
   LinearOperators ops = AssembleLinearOperators(mesh, 0.0);
   UncoupledFundamentals f{};

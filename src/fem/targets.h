@@ -27,7 +27,7 @@ TargetSolution ResolveTargets(const BladeProperties& blade, int gauss_points);
 struct UncoupledFundamentals {
   double flap, lag, torsion;
 };
-UncoupledFundamentals ComputeUncoupledFundamentals(const BladeProperties& blade,
-                                                   int gauss_points, int elements);
+UncoupledFundamentals ComputeUncoupledFundamentals(const BladeProperties& blade, int gauss_points,
+                                                   int elements);
 
 }  // namespace rotoraero

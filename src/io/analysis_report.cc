@@ -1,8 +1,8 @@
 #include "io/analysis_report.h"
 
+#include <fmt/format.h>
 #include <cmath>
 #include <filesystem>
-#include <fmt/format.h>
 
 #include "core/constants.h"
 #include "core/error.h"
@@ -15,8 +15,8 @@ namespace {
 // `v` with `decimals` places, or in exponent form from 1e6 in magnitude (a diverged
 // iterate), never 90 digits; right-aligned in `width`.
 std::string Cell(double v, int width, int decimals) {
-  const std::string text = std::abs(v) < 1e6 ? fmt::format("{:.{}f}", v, decimals)
-                                             : fmt::format("{:.3e}", v);
+  const std::string text =
+      std::abs(v) < 1e6 ? fmt::format("{:.{}f}", v, decimals) : fmt::format("{:.3e}", v);
   return fmt::format("{:>{}}", text, width);
 }
 
@@ -32,16 +32,16 @@ void PutTermination(const SolverSummary& s, nlohmann::json* j) {
 
 nlohmann::json TrimJson(double mu, const TrimResult& t) {
   nlohmann::json j = {{"mu", mu},
-            {"theta0_deg", t.theta0 * kRadToDeg},
-            {"theta1c_deg", t.theta1c * kRadToDeg},
-            {"theta1s_deg", t.theta1s * kRadToDeg},
-            {"alpha_deg", t.alpha_R * kRadToDeg},
-            {"lambda", t.lambda},
-            {"iterations", t.iterations},
-            {"converged", t.converged()},
-            {"residual", t.residuals.cwiseAbs().maxCoeff()},
-            {"residual_history", t.residual_history},
-            {"message", t.message}};
+                      {"theta0_deg", t.theta0 * kRadToDeg},
+                      {"theta1c_deg", t.theta1c * kRadToDeg},
+                      {"theta1s_deg", t.theta1s * kRadToDeg},
+                      {"alpha_deg", t.alpha_R * kRadToDeg},
+                      {"lambda", t.lambda},
+                      {"iterations", t.iterations},
+                      {"converged", t.converged()},
+                      {"residual", t.residuals.cwiseAbs().maxCoeff()},
+                      {"residual_history", t.residual_history},
+                      {"message", t.message}};
   PutTermination(t, &j);
   return j;
 }
@@ -93,10 +93,14 @@ nlohmann::json ExponentsJson(const std::vector<IdentifiedMode>& modes,
 
 const char* TrimTypeName(TrimType t) {
   switch (t) {
-    case TrimType::kCoupled: return "coupled";
-    case TrimType::kWindTunnel: return "wind-tunnel";
-    case TrimType::kFixed: return "fixed";
-    case TrimType::kPropulsive: break;
+    case TrimType::kCoupled:
+      return "coupled";
+    case TrimType::kWindTunnel:
+      return "wind-tunnel";
+    case TrimType::kFixed:
+      return "fixed";
+    case TrimType::kPropulsive:
+      break;
   }
   return "propulsive";
 }
@@ -150,33 +154,36 @@ nlohmann::json AnalysisJson(const std::string& case_name, const AnalysisResult& 
   j["trim"]["hub_loads"] = HubLoadsJson(r.hub_loads);
   if (!r.rigid_trim.residual_history.empty())
     j["trim"]["rigid_trim"] = TrimJson(r.mu, r.rigid_trim);
-  j["response"] = {{"converged", r.response.converged()},
-                   {"iterations", r.response.iterations()},
-                   {"message", r.response.message},
-                   {"psi_deg", r.tip.psi_deg},
-                   {"tip", {{"flap", r.tip.flap}, {"lag", r.tip.lag},
-                            {"torsion_deg", r.tip.torsion_deg}}}};
+  j["response"] = {
+      {"converged", r.response.converged()},
+      {"iterations", r.response.iterations()},
+      {"message", r.response.message},
+      {"psi_deg", r.tip.psi_deg},
+      {"tip", {{"flap", r.tip.flap}, {"lag", r.tip.lag}, {"torsion_deg", r.tip.torsion_deg}}}};
   PutTermination(r.response, &j["response"]);
   bool stable = r.ok() && !r.modes.empty();  // a failed run's last iterate is no verdict
   for (const auto& m : r.modes) stable = stable && m.zeta < 0.0;
-  auto number = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+  auto number = [](double x) {
+    return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+  };
   j["stability"] = {{"stable", stable},
                     {"exponents", ExponentsJson(r.modes, r.response.floquet.exponents)},
-                    {"trace_check", {{"sum_exponents", number(r.trace.sum_exponents)},
-                                     {"mean_trace", number(r.trace.mean_trace)}}}};
+                    {"trace_check",
+                     {{"sum_exponents", number(r.trace.sum_exponents)},
+                      {"mean_trace", number(r.trace.mean_trace)}}}};
   nlohmann::json h = nlohmann::json::array();
   for (const auto& it : r.response.history) {
     nlohmann::json ex = nlohmann::json::array();
     for (const auto& e : it.exponents) ex.push_back({{"real", e.zeta}, {"imag", e.omega}});
-    h.push_back({{"iteration", it.iteration},
-                 {"change", it.response_change},
-                 {"exponent_change", std::isfinite(it.exponent_change)
-                                         ? nlohmann::json(it.exponent_change)
-                                         : nlohmann::json(nullptr)},
-                 {"function_evaluations", it.function_evaluations},
-                 {"model_evaluations", it.model_evaluations},
-                 {"seconds", it.seconds},
-                 {"exponents", ex}});
+    h.push_back(
+        {{"iteration", it.iteration},
+         {"change", it.response_change},
+         {"exponent_change", std::isfinite(it.exponent_change) ? nlohmann::json(it.exponent_change)
+                                                               : nlohmann::json(nullptr)},
+         {"function_evaluations", it.function_evaluations},
+         {"model_evaluations", it.model_evaluations},
+         {"seconds", it.seconds},
+         {"exponents", ex}});
   }
   j["history"] = h;
   j["ok"] = r.ok();
@@ -196,11 +203,11 @@ std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r)
                          : "the given controls; inflow given or from momentum theory");
   }
   if (!r.rigid_trim.residual_history.empty()) {
-    s += fmt::format("started from the rigid-blade trim (theta0 {:.4f}, theta1c {:.4f}, theta1s {:.4f}, "
-                     "alpha_R {:.4f} deg, lambda {:.6f})\n",
-                     r.rigid_trim.theta0 * kRadToDeg, r.rigid_trim.theta1c * kRadToDeg,
-                     r.rigid_trim.theta1s * kRadToDeg, r.rigid_trim.alpha_R * kRadToDeg,
-                     r.rigid_trim.lambda);
+    s += fmt::format(
+        "started from the rigid-blade trim (theta0 {:.4f}, theta1c {:.4f}, theta1s {:.4f}, "
+        "alpha_R {:.4f} deg, lambda {:.6f})\n",
+        r.rigid_trim.theta0 * kRadToDeg, r.rigid_trim.theta1c * kRadToDeg,
+        r.rigid_trim.theta1s * kRadToDeg, r.rigid_trim.alpha_R * kRadToDeg, r.rigid_trim.lambda);
   }
   if (r.trim_type != TrimType::kPropulsive) {
     s += "  Newton iterate  max |residual|\n";
@@ -212,8 +219,7 @@ std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r)
                  r.trim_type == TrimType::kFixed ? "Fixed controls" : "Trim");
   if (!r.trim.converged()) return s;
   s += fmt::format("\nPeriodic response: {} in {} quasilinearization iterations\n",
-                   r.response.converged() ? "converged" : "NOT CONVERGED",
-                   r.response.iterations());
+                   r.response.converged() ? "converged" : "NOT CONVERGED", r.response.iterations());
   if (!r.response.converged()) s += "  " + r.response.message + "\n";
   s += fmt::format("  {:>4} {:>14} {:>14} {:>10}\n", "iter", "change", "func. evals", "seconds");
   for (const auto& it : r.response.history)
@@ -254,9 +260,9 @@ std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r)
                                : "(not trusted: below the round-off of Phi(2 pi)) ") +
                               (m.ambiguous ? "(ambiguous: " + m.note + ")" : m.note)));
     if (m.locked)
-      s += fmt::format("  {:<10} {} {} {:>7}  {:<9} second real multiplier\n", "",
-                       Cell(m.locked_zeta, 12, 5), Cell(m.omega, 12, 5), "",
-                       verdict(m.locked_zeta));
+      s +=
+          fmt::format("  {:<10} {} {} {:>7}  {:<9} second real multiplier\n", "",
+                      Cell(m.locked_zeta, 12, 5), Cell(m.omega, 12, 5), "", verdict(m.locked_zeta));
   }
   if (std::isfinite(r.trace.sum_exponents))
     s += fmt::format("  trace check: sum of the exponents {:.6f}, mean of tr B {:.6f}\n",
@@ -275,8 +281,8 @@ void WriteAnalysisCsv(const std::string& dir, const AnalysisResult& r) {
   for (const auto& m : r.modes) {
     ex.AddRow({m.label, m.zeta, m.omega, m.participation, std::int64_t{m.ambiguous ? 1 : 0}});
     if (m.locked)
-      ex.AddRow({m.label, m.locked_zeta, m.omega, m.participation,
-                 std::int64_t{m.ambiguous ? 1 : 0}});
+      ex.AddRow(
+          {m.label, m.locked_zeta, m.omega, m.participation, std::int64_t{m.ambiguous ? 1 : 0}});
   }
   WriteCsv(std::filesystem::path(dir) / "exponents.csv", ex);
 }

@@ -41,14 +41,22 @@ bool IsUtf8(std::string_view s) {
     const unsigned char c = static_cast<unsigned char>(s[i]);
     int n = 0;
     unsigned lo = 0x80, hi = 0xBF;
-    if (c < 0x80) n = 0;
-    else if (c >= 0xC2 && c <= 0xDF) n = 1;
-    else if (c == 0xE0) n = 2, lo = 0xA0;
-    else if (c >= 0xE1 && c <= 0xEF) n = 2, hi = c == 0xED ? 0x9F : 0xBF;
-    else if (c == 0xF0) n = 3, lo = 0x90;
-    else if (c >= 0xF1 && c <= 0xF3) n = 3;
-    else if (c == 0xF4) n = 3, hi = 0x8F;
-    else return false;
+    if (c < 0x80)
+      n = 0;
+    else if (c >= 0xC2 && c <= 0xDF)
+      n = 1;
+    else if (c == 0xE0)
+      n = 2, lo = 0xA0;
+    else if (c >= 0xE1 && c <= 0xEF)
+      n = 2, hi = c == 0xED ? 0x9F : 0xBF;
+    else if (c == 0xF0)
+      n = 3, lo = 0x90;
+    else if (c >= 0xF1 && c <= 0xF3)
+      n = 3;
+    else if (c == 0xF4)
+      n = 3, hi = 0x8F;
+    else
+      return false;
     if (n > 0 && i + n >= s.size()) return false;  // truncated sequence
     for (int k = 1; k <= n; ++k) {
       const unsigned char d = static_cast<unsigned char>(s[i + k]);

@@ -21,9 +21,8 @@ namespace rotoraero {
 namespace {
 
 bool HasControl(std::string_view s) {
-  return std::any_of(s.begin(), s.end(), [](char ch) {
-    return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f;
-  });
+  return std::any_of(s.begin(), s.end(),
+                     [](char ch) { return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f; });
 }
 
 // `s` with every byte that is not part of valid UTF-8, and every control character,
@@ -226,8 +225,8 @@ Case ParseCase(std::string_view toml_text, const std::string& source_name,
   Walk(reader, root, "", c, given);
   // The default coupled basis (case.h), capped at all the modes a small mesh has.
   if (!given.count("solution.modes") && c.blade.nodes.size() >= 2)
-    c.solution.modes = std::min(
-        c.solution.modes, kDofsPerElement * (static_cast<int>(c.blade.nodes.size()) - 1));
+    c.solution.modes =
+        std::min(c.solution.modes, kDofsPerElement * (static_cast<int>(c.blade.nodes.size()) - 1));
 
   const KeyLocator where = NodeLocator(reader, root);
   auto fail = [&where](const std::string& key, const std::string& message) {

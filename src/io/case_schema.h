@@ -25,8 +25,8 @@ namespace rotoraero {
 // meaningful in double precision (docs/case-file.md, "Bounds of the blade").
 inline constexpr double kMinMass = 1e-3;  // m / m0
 inline constexpr double kMaxMass = 1e3;
-inline constexpr double kMaxStiffness = 1e6;  // EI, GJ / (m0 Omega^2 R^4)
-inline constexpr double kMaxTarget = 100.0;   // per rev
+inline constexpr double kMaxStiffness = 1e6;       // EI, GJ / (m0 Omega^2 R^4)
+inline constexpr double kMaxTarget = 100.0;        // per rev
 inline constexpr double kMinElementLength = 1e-4;  // fraction of the blade length
 inline constexpr int kMaxElements = 1000;
 inline constexpr double kMaxStiffnessRatio = 1e12;  // beta_b, beta_t of the docs
@@ -79,7 +79,7 @@ using CaseValue = std::variant<std::string, int, double, Distribution, std::vect
 // How a key reaches its Case member; made by Member or EnumMember from an accessor.
 struct KeyBinding {
   KeyType type = KeyType::kNumber;
-  bool optional = false;            // an std::optional member: unset is "not given"
+  bool optional = false;             // an std::optional member: unset is "not given"
   std::vector<std::string> choices;  // enum: the names, in the order of the docs
   // Sets the member; the value has the alternative of `type` (an enum name in `choices`).
   std::function<void(Case&, CaseValue)> set;
@@ -132,12 +132,18 @@ KeyBinding Member(Access access) {
     };
     return b;
   } else {
-    if constexpr (std::is_same_v<T, std::string>) b.type = KeyType::kString;
-    else if constexpr (std::is_same_v<T, int>) b.type = KeyType::kInteger;
-    else if constexpr (std::is_same_v<T, double>) b.type = KeyType::kNumber;
-    else if constexpr (std::is_same_v<T, Distribution>) b.type = KeyType::kDistribution;
-    else if constexpr (std::is_same_v<T, std::vector<double>>) b.type = KeyType::kNumberArray;
-    else static_assert(sizeof(T) == 0, "no key type for this member; enums use EnumMember");
+    if constexpr (std::is_same_v<T, std::string>)
+      b.type = KeyType::kString;
+    else if constexpr (std::is_same_v<T, int>)
+      b.type = KeyType::kInteger;
+    else if constexpr (std::is_same_v<T, double>)
+      b.type = KeyType::kNumber;
+    else if constexpr (std::is_same_v<T, Distribution>)
+      b.type = KeyType::kDistribution;
+    else if constexpr (std::is_same_v<T, std::vector<double>>)
+      b.type = KeyType::kNumberArray;
+    else
+      static_assert(sizeof(T) == 0, "no key type for this member; enums use EnumMember");
     b.set = [access](Case& c, CaseValue v) { access(c) = std::get<T>(std::move(v)); };
     b.get = [access](const Case& c) -> std::optional<CaseValue> { return CaseValue(access(c)); };
     return b;

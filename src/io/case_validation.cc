@@ -84,7 +84,8 @@ void CheckControls(const Case& c, const Checker& k) {
              "controls.shaft_deg for the momentum-theory inflow");
   } else if (t == TrimType::kWindTunnel) {
     if (!u.shaft_deg)
-      k.Fail("controls.shaft_deg", "required by trim.type = \"wind-tunnel\" (the given shaft angle)");
+      k.Fail("controls.shaft_deg",
+             "required by trim.type = \"wind-tunnel\" (the given shaft angle)");
   } else if (u.shaft_deg) {
     k.Fail("controls.shaft_deg",
            "the propulsive trim solves the shaft angle; give it only with trim.type = "
@@ -102,7 +103,8 @@ double Min(const Distribution& d) { return *std::min_element(d.f().begin(), d.f(
 // eigenproblem itself (fem/modes.h).
 void CheckStiffnessRatios(const BladeProperties& b, const Checker& k) {
   double length = 1.0;
-  for (size_t i = 1; i < b.nodes.size(); ++i) length = std::min(length, b.nodes[i] - b.nodes[i - 1]);
+  for (size_t i = 1; i < b.nodes.size(); ++i)
+    length = std::min(length, b.nodes[i] - b.nodes[i - 1]);
   const double mass = Min(b.mass);
   // km1^2 + km2^2 >= (km1 + km2)^2 / 2, and km1 + km2 is linear between the breakpoints.
   std::vector<double> xs = b.km1.x();
@@ -117,8 +119,7 @@ void CheckStiffnessRatios(const BladeProperties& b, const Checker& k) {
   } ratios[] = {
       {"blade.EI_flap", b.EI_flap, b.targets.flap1.has_value(), 1.0 / (mass * std::pow(length, 4))},
       {"blade.EI_lag", b.EI_lag, b.targets.lag1.has_value(), 1.0 / (mass * std::pow(length, 4))},
-      {"blade.GJ", b.GJ, b.targets.torsion1.has_value(),
-       1.0 / (mass * inertia * length * length)},
+      {"blade.GJ", b.GJ, b.targets.torsion1.has_value(), 1.0 / (mass * inertia * length * length)},
   };
   for (const Ratio& r : ratios) {
     if (r.targeted) continue;

@@ -1,7 +1,7 @@
 #include "io/modes_report.h"
 
-#include <algorithm>
 #include <fmt/format.h>
+#include <algorithm>
 
 namespace rotoraero {
 
@@ -42,14 +42,14 @@ nlohmann::json ModesJson(const std::string& case_name, const Structure& s, const
       v.push_back(s.mesh.FieldRow(kV, x).dot(m.shape));
       phi.push_back(s.mesh.FieldRow(kPhi, x).dot(m.shape));
     }
-    modes.push_back({{"index", i + 1},
-                     {"label", m.label},
-                     {"type", m.type},
-                     {"frequency", m.frequency},
-                     {"energy",
-                      {{"flap", m.energy_flap}, {"lag", m.energy_lag},
-                       {"torsion", m.energy_torsion}}},
-                     {"shape", {{"x", xs}, {"flap", w}, {"lag", v}, {"torsion_rad", phi}}}});
+    modes.push_back(
+        {{"index", i + 1},
+         {"label", m.label},
+         {"type", m.type},
+         {"frequency", m.frequency},
+         {"energy",
+          {{"flap", m.energy_flap}, {"lag", m.energy_lag}, {"torsion", m.energy_torsion}}},
+         {"shape", {{"x", xs}, {"flap", w}, {"lag", v}, {"torsion_rad", phi}}}});
   }
   j["modes"] = modes;
   return j;
@@ -59,8 +59,7 @@ std::string ModesTable(const std::string& case_name, const Structure& s, const M
                        const ModesReportOptions& o) {
   std::string out = fmt::format(
       "Rotating {} modes of '{}' at {:.3f} deg root pitch, {} elements\n\n",
-      o.uncoupled ? "uncoupled" : "coupled", case_name, o.collective_deg,
-      s.mesh.num_elements());
+      o.uncoupled ? "uncoupled" : "coupled", case_name, o.collective_deg, s.mesh.num_elements());
   out += fmt::format("{:>4}  {:<10} {:>12}   {:>7} {:>7} {:>7}\n", "#", "mode", "freq (/rev)",
                      "flap", "lag", "torsion");
   const int n = std::min<int>(o.count, static_cast<int>(set.modes.size()));

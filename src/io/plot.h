@@ -43,12 +43,12 @@ struct PlotSpec {
   std::vector<PlotSeries> series = {};
   std::optional<double> x_min = std::nullopt;  // x range (default: gnuplot's)
   std::optional<double> x_max = std::nullopt;
-  double x_tic = 0.0;                  // x tic spacing (0: gnuplot's)
-  bool x_log = false;                  // logarithmic x axis
-  std::string x_tic_labels = "";       // column whose text labels the x tics (bar charts)
+  double x_tic = 0.0;                          // x tic spacing (0: gnuplot's)
+  bool x_log = false;                          // logarithmic x axis
+  std::string x_tic_labels = "";               // column whose text labels the x tics (bar charts)
   std::optional<double> y_min = std::nullopt;  // y range lower end (default: gnuplot's)
-  bool zero_line = false;       // dashed y = 0, kept in the y range
-  bool shade_unstable = false;  // light fill over y > 0, with a legend entry
+  bool zero_line = false;                      // dashed y = 0, kept in the y range
+  bool shade_unstable = false;                 // light fill over y > 0, with a legend entry
   std::string unstable_title = "unstable";
 };
 

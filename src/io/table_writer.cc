@@ -52,7 +52,8 @@ bool WriteAndSync(const std::filesystem::path& tmp, std::string_view contents) {
 thread_local FileSet* t_file_set = nullptr;
 
 // A temporary name next to `path`, unique to this process and call.
-std::filesystem::path TempName(const std::filesystem::path& dir, const std::filesystem::path& name) {
+std::filesystem::path TempName(const std::filesystem::path& dir,
+                               const std::filesystem::path& name) {
   static std::atomic<unsigned long> counter{0};
   std::string tmp_name = ".";  // not "." + ...: GCC 12 warns falsely (-Wrestrict)
   tmp_name += name.string();

@@ -34,7 +34,9 @@ T Dot3(const std::array<T, 3>& a, const std::array<T, 3>& b) {
 }
 
 template <class T>
-std::array<T, 3> Values(const Vec3<T>& a) { return {a[0].v, a[1].v, a[2].v}; }
+std::array<T, 3> Values(const Vec3<T>& a) {
+  return {a[0].v, a[1].v, a[2].v};
+}
 
 // Section frame R = Rz(a) Ry(-b) Rx(t) and its partial derivatives, as jets.
 template <class T>
@@ -53,8 +55,12 @@ Frame<T> SectionFrame(const Jet<T>& a, const Jet<T>& b, const Jet<T>& t) {
   f.e_xi = {ca * cb, sa * cb, sb};
   f.e_eta = {-(ca * sb * st) - sa * ct, -(sa * sb * st) + ca * ct, cb * st};
   f.e_zeta = {-(ca * sb * ct) + sa * st, -(sa * sb * ct) - ca * st, cb * ct};
-  const T& Sa = sa.v; const T& Ca = ca.v; const T& Sb = sb.v; const T& Cb = cb.v;
-  const T& St = st.v; const T& Ct = ct.v;
+  const T& Sa = sa.v;
+  const T& Ca = ca.v;
+  const T& Sb = sb.v;
+  const T& Cb = cb.v;
+  const T& St = st.v;
+  const T& Ct = ct.v;
   f.deta_da = {Sa * Sb * St - Ca * Ct, -(Ca * Sb * St) - Sa * Ct, T(0.0)};
   f.deta_db = {-(Ca * Cb * St), -(Sa * Cb * St), -(Sb * St)};
   f.dzeta_da = {Sa * Sb * Ct + Ca * St, -(Ca * Sb * Ct) + Sa * St, T(0.0)};
@@ -67,8 +73,7 @@ Frame<T> SectionFrame(const Jet<T>& a, const Jet<T>& b, const Jet<T>& t) {
 // (the Ry rate axis is normal to e_xi), plus the hub rotation Z = sin(beta_p) e_x +
 // cos(beta_p) e_z carried by the frame, Z . e_xi ~ sin(beta_p + w'). docs/theory.md Eq. (K1).
 template <class T>
-Jet<T> SectionSpin(const Jet<T>& t, const Jet<T>& a, const Frame<T>& fr, double cbt,
-                   double sbt) {
+Jet<T> SectionSpin(const Jet<T>& t, const Jet<T>& a, const Frame<T>& fr, double cbt, double sbt) {
   const Jet<T>& x0 = fr.e_xi[0];
   const Jet<T>& sb = fr.e_xi[2];
   Jet<T> w;
@@ -208,8 +213,8 @@ void BladeOperator::Coefficients(double psi, const OperatingPoint& op,
       SectionKinematics<T> k = AeroKinematics(psi, op, g, f, u[g]);
       SectionLoads<T> l = aero_->Loads(k, {mesh_.chord(), st.x_A}, air_density_);
       for (int i = 0; i < 3; ++i)
-        P0[i] = P0[i] - (l.f_xi * fr.e_xi[i].v + l.f_eta * fr.e_eta[i].v +
-                         l.f_zeta * fr.e_zeta[i].v);
+        P0[i] =
+            P0[i] - (l.f_xi * fr.e_xi[i].v + l.f_eta * fr.e_eta[i].v + l.f_zeta * fr.e_zeta[i].v);
       // Virtual rotation about the deformed elastic axis: d(theta + phi) + sin(w') dv'.
       c[kPhi] = c[kPhi] + l.m_xi;
       c[kV1] = c[kV1] + l.m_xi * fr.e_xi[2].v;
@@ -229,8 +234,8 @@ void BladeOperator::Coefficients(double psi, const OperatingPoint& op,
       const T& v2 = f[kV2].v;
       const T& w2 = f[kW2].v;
       const T sw1 = sin(f[kW1].v);
-      T k1 = w2 * co - v2 * s;  // flapwise curvature (EI_flap)
-      T k2 = v2 * co + w2 * s;  // chordwise curvature (EI_lag)
+      T k1 = w2 * co - v2 * s;                            // flapwise curvature (EI_flap)
+      T k2 = v2 * co + w2 * s;                            // chordwise curvature (EI_lag)
       T kx = ElasticTwistRate(f[kPhi1].v, v2, f[kW1].v);  // Eq. (S3)
       T m1 = st.EI_flap * k1, m2 = st.EI_lag * k2, mx = st.GJ * kx;
       // d kappa_x = dphi' + sin w' dv'' + v'' cos w' dw'.
@@ -294,9 +299,10 @@ std::vector<SectionState> BladeOperator::SectionStates(
 template void BladeOperator::Coefficients<double>(
     double, const OperatingPoint&, const std::vector<std::array<Jet<double>, kNumFields>>&,
     std::vector<std::array<double, kNumFields>>*, const OperatorTerms&) const;
-template void BladeOperator::Coefficients<Ad>(
-    double, const OperatingPoint&, const std::vector<std::array<Jet<Ad>, kNumFields>>&,
-    std::vector<std::array<Ad, kNumFields>>*, const OperatorTerms&) const;
+template void BladeOperator::Coefficients<Ad>(double, const OperatingPoint&,
+                                              const std::vector<std::array<Jet<Ad>, kNumFields>>&,
+                                              std::vector<std::array<Ad, kNumFields>>*,
+                                              const OperatorTerms&) const;
 template SectionKinematics<double> BladeOperator::AeroKinematics<double>(
     double, const OperatingPoint&, int, const std::array<Jet<double>, kNumFields>&,
     const Jet<double>&) const;

@@ -35,7 +35,7 @@ T ElasticTwistRate(const T& phi1, const T& v2, const T& w1) {
 // Pitch controls and flight condition at which the operator is evaluated.
 struct OperatingPoint {
   double theta0 = 0.0, theta1c = 0.0, theta1s = 0.0;  // radians
-  double mu = 0.0;      // advance ratio
+  double mu = 0.0;                                    // advance ratio
   double lambda = 0.0;  // total inflow ratio through the disc (positive down)
 };
 
@@ -57,8 +57,7 @@ struct SectionState {
 class BladeOperator {
  public:
   // `aero` may be null (no air). air_density = rho R^2 / m0.
-  BladeOperator(const Mesh& mesh, std::shared_ptr<const SectionModel> aero,
-                double air_density);
+  BladeOperator(const Mesh& mesh, std::shared_ptr<const SectionModel> aero, double air_density);
 
   const Mesh& mesh() const { return mesh_; }
 

@@ -35,8 +35,7 @@ BladeSystem::BladeSystem(BladeOperator op, const OperatingPoint& point, Eigen::M
   // without air (the structural mass; aerodynamic apparent mass stays in A).
   Eigen::VectorXd z = Eigen::VectorXd::Zero(n_);
   Eigen::MatrixXd jac;
-  ResidualJacobianAd(0.0, z, z, z, {.inertia = true, .elastic = false, .aerodynamic = false},
-                     &jac);
+  ResidualJacobianAd(0.0, z, z, z, {.inertia = true, .elastic = false, .aerodynamic = false}, &jac);
   m0_ = jac.rightCols(n_);
   m0_ = 0.5 * (m0_ + m0_.transpose()).eval();
   m0_inv_ = m0_.inverse();
@@ -91,13 +90,17 @@ void BladeSystem::ResidualJacobianAd(double psi, const Eigen::VectorXd& y,
         for (int i = 0; i < nk; ++i) {
           const int j = k0 + i;
           const double sv = s_(r, j % n_);
-          if (j < n_) jt.v.derivatives()(i) = sv;
-          else if (j < 2 * n_) jt.d.derivatives()(i) = sv;
-          else jt.dd.derivatives()(i) = sv;
+          if (j < n_)
+            jt.v.derivatives()(i) = sv;
+          else if (j < 2 * n_)
+            jt.d.derivatives()(i) = sv;
+          else
+            jt.dd.derivatives()(i) = sv;
         }
       }
     op_.Coefficients(psi, point_, jets, &c, terms);
-    for (int r = 0; r < ns_ * kNumFields; ++r) dc.row(r) = c[r / kNumFields][r % kNumFields].derivatives().transpose();
+    for (int r = 0; r < ns_ * kNumFields; ++r)
+      dc.row(r) = c[r / kNumFields][r % kNumFields].derivatives().transpose();
     J->middleCols(k0, nk) = -(g_ * dc.leftCols(nk));
   }
 }
@@ -130,17 +133,16 @@ void BladeSystem::Residual(double psi, const Eigen::VectorXd& y, const Eigen::Ve
   if (Rydd) *Rydd = J.rightCols(n_);
 }
 
-void BladeSystem::DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
-                           Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
-                           Eigen::MatrixXd* dFdqdot) const {
+void BladeSystem::DoEvaluateJacobians(double psi, const Eigen::VectorXd& q,
+                                      const Eigen::VectorXd& qdot, Eigen::VectorXd* F,
+                                      Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot) const {
   PhaseScope phase(Phase::kProjection);
   const int n = n_;
   Eigen::VectorXd y = q.head(n), yd = q.tail(n), ydd = qdot.tail(n);
   const bool jac = dFdq || dFdqdot;
   Eigen::VectorXd R;
   Eigen::MatrixXd Ry, Ryd, Rydd;
-  Residual(psi, y, yd, ydd, &R, jac ? &Ry : nullptr, jac ? &Ryd : nullptr,
-           jac ? &Rydd : nullptr);
+  Residual(psi, y, yd, ydd, &R, jac ? &Ry : nullptr, jac ? &Ryd : nullptr, jac ? &Rydd : nullptr);
   if (F) {
     F->resize(2 * n);
     F->head(n) = yd;
@@ -154,8 +156,7 @@ void BladeSystem::DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, cons
   }
   if (dFdqdot) {
     dFdqdot->setZero(2 * n, 2 * n);
-    dFdqdot->block(n, n, n, n) =
-        Eigen::MatrixXd::Identity(n, n) - m0_inv_ * Rydd;
+    dFdqdot->block(n, n, n, n) = Eigen::MatrixXd::Identity(n, n) - m0_inv_ * Rydd;
   }
 }
 
@@ -222,13 +223,12 @@ std::unique_ptr<BladeSystem> MakeBladeSystem(const Structure& s, const RotorProp
     section = MakeSectionModel(aero, {.lift_slope = rotor.lift_slope,
                                       .drag_coefficient = rotor.drag_coefficient,
                                       .moment_coefficient = rotor.moment_coefficient});
-    rho = AirDensityFromLockNumber(rotor.lock_number, rotor.lift_slope, mesh.chord(),
-                                   flap_inertia);
+    rho = AirDensityFromLockNumber(rotor.lock_number, rotor.lift_slope, mesh.chord(), flap_inertia);
   }
   BasisChoice b = ChooseBasis(s, basis, point.theta0);
   if (chosen) *chosen = b.chosen;
-  return std::make_unique<BladeSystem>(BladeOperator(mesh, section, rho), point,
-                                       std::move(b.basis), std::move(b.modes), options);
+  return std::make_unique<BladeSystem>(BladeOperator(mesh, section, rho), point, std::move(b.basis),
+                                       std::move(b.modes), options);
 }
 
 }  // namespace rotoraero

@@ -54,8 +54,7 @@ class BladeSystem : public PeriodicSystem {
   double FieldAt(Field f, int g, const Eigen::VectorXd& y) const;
   // Section fields at every station as jets, from y, y', y''.
   template <class T>
-  void FieldJets(const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
-                 const Eigen::VectorXd& ydd,
+  void FieldJets(const Eigen::VectorXd& y, const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
                  std::vector<std::array<Jet<T>, kNumFields>>* jets) const;
 
  protected:

@@ -80,8 +80,11 @@ RotorHubLoads RotorLoadsFromSamples(const std::vector<BladeLoadSample>& samples,
   harmonic(blades, &fr, &fi, &mr, &mi);
   const HubLoadCoefficients re = Coefficients(fr, mr), im = Coefficients(fi, mi);
   auto amp = [](double a, double b) { return 2.0 * std::hypot(a, b); };
-  out.vibratory = {.CT = amp(re.CT, im.CT), .CH = amp(re.CH, im.CH), .CY = amp(re.CY, im.CY),
-                   .CMx = amp(re.CMx, im.CMx), .CMy = amp(re.CMy, im.CMy)};
+  out.vibratory = {.CT = amp(re.CT, im.CT),
+                   .CH = amp(re.CH, im.CH),
+                   .CY = amp(re.CY, im.CY),
+                   .CMx = amp(re.CMx, im.CMx),
+                   .CMy = amp(re.CMy, im.CMy)};
   return out;
 }
 
@@ -108,8 +111,7 @@ RotorHubLoads ElasticBladeHubLoads(const BladeSystem& system, const PeriodicResp
     const Eigen::VectorXd q = response.q(psi), qd = response.qdot(psi);
     const Eigen::VectorXd y = q.head(n), yd = q.tail(n), ydd = qd.tail(n);
     system.FieldJets<double>(y, yd, ydd, &jets);
-    const std::vector<SectionState> st =
-        op.SectionStates(psi, system.operating_point(), jets);
+    const std::vector<SectionState> st = op.SectionStates(psi, system.operating_point(), jets);
     V3 f{}, mo{}, p{}, h{};
     for (int g = 0; g < mesh.num_stations(); ++g) {
       const StationProperties& sp = mesh.stations()[g];
@@ -187,8 +189,8 @@ RotorHubLoads RigidFlapHubLoads(const RigidFlap& system, const RotorProperties& 
     // Momentum of a uniform blade: first mass moment S_b = 3 I_b / (2 R), centre-of-mass
     // direction u = (cos beta, 0, sin beta) in rotating axes; p = S_b d/dpsi (R(psi) u).
     const double sb = 1.5 / gamma;
-    const V3 momentum = ToFixed(psi, {sb * (-std::sin(beta) * dbeta), sb * std::cos(beta),
-                                      sb * std::cos(beta) * dbeta});
+    const V3 momentum = ToFixed(
+        psi, {sb * (-std::sin(beta) * dbeta), sb * std::cos(beta), sb * std::cos(beta) * dbeta});
     s[k] = {force, moment, momentum, {0.0, 0.0, 0.0}};
   }
   // sigma a F per blade is N_b times this blade's share (Eq. (H8)).

@@ -14,20 +14,28 @@ struct Jet {
 };
 
 template <class T>
-Jet<T> operator+(const Jet<T>& a, const Jet<T>& b) { return {a.v + b.v, a.d + b.d, a.dd + b.dd}; }
+Jet<T> operator+(const Jet<T>& a, const Jet<T>& b) {
+  return {a.v + b.v, a.d + b.d, a.dd + b.dd};
+}
 template <class T>
-Jet<T> operator-(const Jet<T>& a, const Jet<T>& b) { return {a.v - b.v, a.d - b.d, a.dd - b.dd}; }
+Jet<T> operator-(const Jet<T>& a, const Jet<T>& b) {
+  return {a.v - b.v, a.d - b.d, a.dd - b.dd};
+}
 template <class T>
-Jet<T> operator-(const Jet<T>& a) { return {-a.v, -a.d, -a.dd}; }
+Jet<T> operator-(const Jet<T>& a) {
+  return {-a.v, -a.d, -a.dd};
+}
 template <class T>
 Jet<T> operator*(const Jet<T>& a, const Jet<T>& b) {
   return {a.v * b.v, a.d * b.v + a.v * b.d, a.dd * b.v + 2.0 * a.d * b.d + a.v * b.dd};
 }
 template <class T>
-Jet<T> operator*(double s, const Jet<T>& a) { return {s * a.v, s * a.d, s * a.dd}; }
+Jet<T> operator*(double s, const Jet<T>& a) {
+  return {s * a.v, s * a.d, s * a.dd};
+}
 template <class T>
-  requires(!std::is_same_v<T, double>)
-Jet<T> operator*(const T& s, const Jet<T>& a) { return {s * a.v, s * a.d, s * a.dd}; }
+requires(!std::is_same_v<T, double>) Jet<T>
+operator*(const T& s, const Jet<T>& a) { return {s * a.v, s * a.d, s * a.dd}; }
 
 // sin and cos of a jet together.
 template <class T>
@@ -46,6 +54,8 @@ struct Jet3 {
 };
 
 template <class T>
-T Dot(const Jet3<T>& a, const T (&b)[3]) { return a.x.v * b[0] + a.y.v * b[1] + a.z.v * b[2]; }
+T Dot(const Jet3<T>& a, const T (&b)[3]) {
+  return a.x.v * b[0] + a.y.v * b[1] + a.z.v * b[2];
+}
 
 }  // namespace rotoraero

@@ -21,8 +21,8 @@ void PropulsiveTrimTarget::Validate() const {
   Require(std::isfinite(mu) && mu >= 0.0, "mu", "finite and >= 0", mu);
   Require(std::isfinite(thrust_coefficient) && thrust_coefficient > 0.0, "C_T", "finite and > 0",
           thrust_coefficient);
-  Require(std::isfinite(flat_plate_area) && flat_plate_area >= 0.0, "f/(pi R^2)",
-          "finite and >= 0", flat_plate_area);
+  Require(std::isfinite(flat_plate_area) && flat_plate_area >= 0.0, "f/(pi R^2)", "finite and >= 0",
+          flat_plate_area);
 }
 
 PropulsiveTrimEquations::PropulsiveTrimEquations(const PropulsiveTrimTarget& target,

@@ -44,9 +44,9 @@ double RigidFlap::Forcing(double psi) const {
           p_.inflow * (4.0 / 3.0 + 2.0 * mu * s));
 }
 
-void RigidFlap::DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
-                         Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
-                         Eigen::MatrixXd* dFdqdot) const {
+void RigidFlap::DoEvaluateJacobians(double psi, const Eigen::VectorXd& q,
+                                    const Eigen::VectorXd& qdot, Eigen::VectorXd* F,
+                                    Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot) const {
   const double c = Damping(psi), k = Stiffness(psi);
   if (F) {
     F->resize(2);

@@ -43,8 +43,7 @@ RigidEvaluation<T> EvaluateRigid(const RigidBladeRotor& rotor, double mu, const 
 
   RigidEvaluation<T> e;
   // Coning: p^2 beta0 = gamma M_0 + (p^2 - 1) beta_p.
-  const T m0 = -lam / 6.0 + (mu / 6.0) * th1s + ((1.0 + mu2) / 8.0) * th0 +
-               (0.1 + mu2 / 12.0) * tw;
+  const T m0 = -lam / 6.0 + (mu / 6.0) * th1s + ((1.0 + mu2) / 8.0) * th0 + (0.1 + mu2 / 12.0) * tw;
   e.beta0 = (gamma * m0 + (p2 - 1.0) * rotor.precone) / p2;
   // First harmonics: (p^2 - 1) beta1c = gamma M_1c, (p^2 - 1) beta1s = gamma M_1s with
   //   M_1c = (1/8 + mu^2/16)(theta1c - beta1s) - mu beta0 / 6,
@@ -55,8 +54,8 @@ RigidEvaluation<T> EvaluateRigid(const RigidBladeRotor& rotor, double mu, const 
   const double a10 = -gamma * (0.125 - mu2 / 16.0);
   const double a11 = p2 - 1.0;
   const T rhs0 = gamma * ((0.125 + mu2 / 16.0) * th1c - (mu / 6.0) * e.beta0);
-  const T rhs1 = gamma * (mu * (th0 / 3.0 + tw / 4.0 - lam / 4.0) +
-                          (0.125 + 3.0 * mu2 / 16.0) * th1s);
+  const T rhs1 =
+      gamma * (mu * (th0 / 3.0 + tw / 4.0 - lam / 4.0) + (0.125 + 3.0 * mu2 / 16.0) * th1s);
   const double det = a00 * a11 - a01 * a10;
   e.beta1c = (a11 * rhs0 - a01 * rhs1) / det;
   e.beta1s = (a00 * rhs1 - a10 * rhs0) / det;
@@ -64,15 +63,15 @@ RigidEvaluation<T> EvaluateRigid(const RigidBladeRotor& rotor, double mu, const 
   const T& b0 = e.beta0;
   const T& b1c = e.beta1c;
   const T& b1s = e.beta1s;
-  const T ct = -lam / 4.0 + (mu / 4.0) * th1s + (1.0 / 6.0 + mu2 / 4.0) * th0 +
-               ((1.0 + mu2) / 8.0) * tw;
+  const T ct =
+      -lam / 4.0 + (mu / 4.0) * th1s + (1.0 / 6.0 + mu2 / 4.0) * th0 + ((1.0 + mu2) / 8.0) * tw;
   const T ch_full = (mu / 8.0) * b0 * b0 + b0 * b1s / 12.0 - b0 * th1c / 12.0 +
-               (mu / 8.0) * b1c * b1c + (3.0 / 8.0) * b1c * lam + (delta * mu / 4.0) +
-               th0 * (-b1c / 6.0 + lam * (mu / 4.0)) + th1s * (-b1c * (mu / 8.0) + lam / 8.0) +
-               tw * (-b1c / 8.0 + lam * (mu / 8.0));
+                    (mu / 8.0) * b1c * b1c + (3.0 / 8.0) * b1c * lam + (delta * mu / 4.0) +
+                    th0 * (-b1c / 6.0 + lam * (mu / 4.0)) + th1s * (-b1c * (mu / 8.0) + lam / 8.0) +
+                    tw * (-b1c / 8.0 + lam * (mu / 8.0));
   e.hub.thrust = sa * ct;
-  e.hub.h_force = (rotor.h_force == HForceModel::kBladeElement) ? T(sa * ch_full)
-                                                                 : T(sa * delta * mu / 4.0);
+  e.hub.h_force =
+      (rotor.h_force == HForceModel::kBladeElement) ? T(sa * ch_full) : T(sa * delta * mu / 4.0);
   e.hub.pitch_moment = (-sa * (p2 - 1.0) / (2.0 * gamma)) * b1c;
   e.hub.roll_moment = (-sa * (p2 - 1.0) / (2.0 * gamma)) * b1s;
   return e;
@@ -97,12 +96,12 @@ void RigidBladeRotor::Validate() const {
   Require(std::isfinite(solidity) && solidity > 0.0, "sigma", "finite and > 0", solidity);
   Require(std::isfinite(lift_slope) && lift_slope > 0.0, "lift slope a", "finite and > 0",
           lift_slope);
-  Require(std::isfinite(drag_coefficient) && drag_coefficient >= 0.0, "C_d0",
-          "finite and >= 0", drag_coefficient);
-  Require(std::isfinite(flat_plate_area) && flat_plate_area >= 0.0, "f/(pi R^2)",
-          "finite and >= 0", flat_plate_area);
-  Require(std::isfinite(lock_number) && lock_number > 0.0, "Lock number gamma",
-          "finite and > 0", lock_number);
+  Require(std::isfinite(drag_coefficient) && drag_coefficient >= 0.0, "C_d0", "finite and >= 0",
+          drag_coefficient);
+  Require(std::isfinite(flat_plate_area) && flat_plate_area >= 0.0, "f/(pi R^2)", "finite and >= 0",
+          flat_plate_area);
+  Require(std::isfinite(lock_number) && lock_number > 0.0, "Lock number gamma", "finite and > 0",
+          lock_number);
   Require(std::isfinite(flap_frequency) && flap_frequency >= 1.0, "flap frequency p",
           ">= 1 per rev (a rigid blade with a flap spring)", flap_frequency);
   Require(blades >= 1, "blades", ">= 1", blades);
@@ -160,8 +159,9 @@ TrimVector RigidBladeInitialGuess(const RigidBladeRotor& rotor, double mu) {
   const double sa = rotor.solidity * rotor.lift_slope;
   const double mu2 = mu * mu;
   // Propulsive force ~ drag + profile H-force, small angles.
-  double alpha = -(0.5 * rotor.flat_plate_area * mu2 + rotor.solidity * rotor.drag_coefficient *
-                                                           mu / 4.0) / ct;
+  double alpha =
+      -(0.5 * rotor.flat_plate_area * mu2 + rotor.solidity * rotor.drag_coefficient * mu / 4.0) /
+      ct;
   alpha = std::clamp(alpha, -1.2, 1.2);
   const double lambda = GlauertInflow(ct, mu, alpha);
   TrimVector x;

@@ -28,18 +28,18 @@ enum class HForceModel {
 // hingeless blade's first flap mode. Quasi-steady strip theory (lift slope a, profile
 // drag C_d0), uniform inflow, first-harmonic flapping, no reverse flow, no root cut-out.
 struct RigidBladeRotor {
-  double thrust_coefficient = 0.005;  // C_T*, > 0
-  double solidity = 0.07;             // sigma = b c / (pi R), > 0
+  double thrust_coefficient = 0.005;      // C_T*, > 0
+  double solidity = 0.07;                 // sigma = b c / (pi R), > 0
   double lift_slope = 6.283185307179586;  // a, per rad, > 0
-  double drag_coefficient = 0.01;     // C_d0, >= 0
-  double flat_plate_area = 0.01;      // f / (pi R^2), >= 0
-  double lock_number = 5.5;           // gamma = rho a c R^4 / I_b, > 0
-  double flap_frequency = 1.125;      // p, rotating, per rev, >= 1
-  int blades = 4;                     // b, >= 1 (enters only through sigma here)
-  double twist = 0.0;                 // linear twist theta_tw (tip minus root), rad
-  double precone = 0.0;               // beta_p, rad (the flap spring's zero)
+  double drag_coefficient = 0.01;         // C_d0, >= 0
+  double flat_plate_area = 0.01;          // f / (pi R^2), >= 0
+  double lock_number = 5.5;               // gamma = rho a c R^4 / I_b, > 0
+  double flap_frequency = 1.125;          // p, rotating, per rev, >= 1
+  int blades = 4;                         // b, >= 1 (enters only through sigma here)
+  double twist = 0.0;                     // linear twist theta_tw (tip minus root), rad
+  double precone = 0.0;                   // beta_p, rad (the flap spring's zero)
   HForceModel h_force = HForceModel::kProfileDrag;
-  void Validate() const;              // throws InputError naming the field
+  void Validate() const;  // throws InputError naming the field
 };
 
 // C_T, sigma, a, C_d0, f/(pi R^2), gamma and b of a case; p is the blade's first

@@ -5,8 +5,8 @@
 #include <limits>
 #include <tuple>
 
-#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
+#include <Eigen/Eigenvalues>
 
 #include "core/constants.h"
 #include "core/error.h"

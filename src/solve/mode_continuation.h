@@ -65,5 +65,4 @@ Eigen::VectorXd HarmonicEnergy(const Eigen::MatrixXcd& p, double omega_principal
 std::vector<IdentifiedMode> LabelModes(const QuasilinearizationReport& response,
                                        const ModeReference& reference);
 
-
 }  // namespace rotoraero

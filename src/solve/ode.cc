@@ -10,8 +10,8 @@
 #include <cvode/cvode.h>
 #include <fmt/format.h>
 #include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.hpp>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+#include <sundials/sundials_context.hpp>
 
 #include "core/constants.h"
 #include "core/error.h"
@@ -117,8 +117,7 @@ namespace {
 void CheckArguments(double psi0, double psi1, const Eigen::VectorXd& x0,
                     const std::vector<double>& output_psi) {
   if (!(psi1 > psi0)) {
-    throw UsageError(
-        fmt::format("Integrate: need psi1 > psi0, got [{}, {}]", psi0, psi1));
+    throw UsageError(fmt::format("Integrate: need psi1 > psi0, got [{}, {}]", psi0, psi1));
   }
   if (x0.size() == 0 || !x0.allFinite()) {
     throw UsageError("Integrate: x0 must be non-empty and finite");

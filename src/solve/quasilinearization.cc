@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
 #include <Eigen/LU>
 #include <Eigen/SVD>
-#include <fmt/format.h>
 
 #include "core/constants.h"
 #include "core/error.h"
@@ -137,8 +137,7 @@ class Linearization {
 };
 
 // max_psi |a - b|_inf / (max_psi |a|_inf + floor), over a's samples (b = 0 if empty).
-double RelativeChange(const PeriodicInterpolant& a, const PeriodicInterpolant& b,
-                      double floor) {
+double RelativeChange(const PeriodicInterpolant& a, const PeriodicInterpolant& b, double floor) {
   double diff = 0.0, size = 0.0;
   const auto psi = PeriodicInterpolant::Azimuths(a.samples());
   Eigen::VectorXd xb;
@@ -206,11 +205,13 @@ PropagatorSolution SolveByPropagators(const LinearFunction& Bf, int n, int inter
   const Eigen::MatrixXd I_minus_phi = Eigen::MatrixXd::Identity(n, n) - out.floquet.transition;
   const double sigma_min = Eigen::JacobiSVD<Eigen::MatrixXd>(I_minus_phi).singularValues()(n - 1);
   if (!(sigma_min > sigma_floor)) {
-    out.status.SetFailed(TerminationReason::kSingularMatrix, fmt::format(
-        "I - Phi(2 pi) is singular (smallest singular value {:.3g} <= {:.3g}, the accuracy of "
-        "Phi): a Floquet multiplier is 1, the linearized system has no isolated periodic "
-        "solution",
-        sigma_min, sigma_floor));
+    out.status.SetFailed(
+        TerminationReason::kSingularMatrix,
+        fmt::format(
+            "I - Phi(2 pi) is singular (smallest singular value {:.3g} <= {:.3g}, the accuracy of "
+            "Phi): a Floquet multiplier is 1, the linearized system has no isolated periodic "
+            "solution",
+            sigma_min, sigma_floor));
     return out;
   }
   out.q = p.March(Eigen::PartialPivLU<Eigen::MatrixXd>(I_minus_phi).solve(qbar));
@@ -308,9 +309,9 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
     } else {
       // Phi^k(2 pi) of Eq. (9), Eqs. (10)-(14).
       Eigen::VectorXd f_unused;
-      floquet =
-          ComputeFloquet([&](double psi, Eigen::MatrixXd* B) { linear.Evaluate(psi, B, &f_unused); },
-                         n, floquet_options);
+      floquet = ComputeFloquet(
+          [&](double psi, Eigen::MatrixXd* B) { linear.Evaluate(psi, B, &f_unused); }, n,
+          floquet_options);
       it.function_evaluations += floquet.rhs_evaluations;
       it.steps += floquet.steps;
       if (!floquet.converged()) {
@@ -340,7 +341,8 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
       // error of ~10-100 e_R: a smaller singular value of I - Phi (a multiplier at 1) leaves
       // q^{k+1}(0) undetermined.
       const Eigen::MatrixXd I_minus_phi = Eigen::MatrixXd::Identity(n, n) - floquet.transition;
-      const double sigma_min = Eigen::JacobiSVD<Eigen::MatrixXd>(I_minus_phi).singularValues()(n - 1);
+      const double sigma_min =
+          Eigen::JacobiSVD<Eigen::MatrixXd>(I_minus_phi).singularValues()(n - 1);
       const double sigma_floor = std::min(100.0 * options.ode.tolerance, 1e-2);
       if (!(sigma_min > sigma_floor)) {
         SolverSummary singular;

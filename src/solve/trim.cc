@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include <Eigen/LU>
 #include <fmt/format.h>
+#include <Eigen/LU>
 
 #include "core/error.h"
 #include "core/format.h"

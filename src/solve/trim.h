@@ -23,12 +23,12 @@ struct TrimSolverOptions {
 // kIterationLimit or kStalled; kFailed with kNonFinite (residual or Jacobian) or
 // kSingularMatrix (Jacobian).
 struct TrimResult : SolverSummary {
-  double theta0 = 0.0;   // collective, rad
-  double theta1c = 0.0;  // lateral cyclic (cos psi), rad
-  double theta1s = 0.0;  // longitudinal cyclic (sin psi), rad
-  double alpha_R = 0.0;  // hub-plane angle of attack, rad, positive nose up
-  double lambda = 0.0;   // inflow ratio, positive down
-  int iterations = 0;    // Newton steps taken
+  double theta0 = 0.0;                        // collective, rad
+  double theta1c = 0.0;                       // lateral cyclic (cos psi), rad
+  double theta1s = 0.0;                       // longitudinal cyclic (sin psi), rad
+  double alpha_R = 0.0;                       // hub-plane angle of attack, rad, positive nose up
+  double lambda = 0.0;                        // inflow ratio, positive down
+  int iterations = 0;                         // Newton steps taken
   TrimVector residuals = TrimVector::Zero();  // R at the returned point
   std::vector<double> residual_history;       // max |R_i| at each iterate
   // Filled by the drivers of analysis/trim.h at the returned point:

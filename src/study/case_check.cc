@@ -52,9 +52,10 @@ CaseCheck ModelCheck(CaseUse use, std::optional<Structure>* structure, std::stri
       const char* key = rigid ? "model.lock_number" : "rotor.lock_number";
       const double gamma = rigid ? c.model.lock_number : c.rotor.lock_number;
       if (!(gamma > 0))
-        throw InputError("", key,
-                         "0 means no air: the modes command works without air, trim and "
-                         "analyze need a Lock number > 0 except analyze with trim.type = \"fixed\"");
+        throw InputError(
+            "", key,
+            "0 means no air: the modes command works without air, trim and "
+            "analyze need a Lock number > 0 except analyze with trim.type = \"fixed\"");
       if (rigid && c.model.flap_frequency < 1.0)
         throw InputError("", "model.flap_frequency",
                          fmt::format("the rigid-flap trim needs a flap frequency >= 1 per rev "
@@ -123,9 +124,10 @@ void CheckAnalysisMu(const Case& c, double mu, const std::string& option) {
   // The range of flight.mu for the case's trim type (io/case_schema.h).
   const Range& range = *FindCaseKey("flight.mu")->RangeFor(c);
   if (!range.Contains(mu))
-    throw InputError(fmt::format("{} {}: must be {} (up to 3 with trim.type = "
-                                 "\"fixed\": no trim exists beyond 1)",
-                                 option, mu, range.Text()));
+    throw InputError(
+        fmt::format("{} {}: must be {} (up to 3 with trim.type = "
+                    "\"fixed\": no trim exists beyond 1)",
+                    option, mu, range.Text()));
 }
 
 }  // namespace rotoraero

@@ -7,7 +7,6 @@
 #include <string>
 
 #include "analysis/case.h"
-#include "io/case_reader.h"
 #include "fem/structure.h"
 #include "io/case_reader.h"
 

@@ -66,8 +66,7 @@ SweepAxis ConvergenceBases(const Case& c) {
 
 bool BasisConvergence::own_converged() const {
   const int last = static_cast<int>(axis.values.size()) - 1;
-  return own >= 0 && own < last && std::isfinite(difference[own]) &&
-         difference[own] < tolerance;
+  return own >= 0 && own < last && std::isfinite(difference[own]) && difference[own] < tolerance;
 }
 
 bool BasisConvergence::last_step_converged() const {
@@ -166,7 +165,8 @@ std::string ConvergenceTable(const BasisConvergence& b) {
                      BasisName(b, b.converged_from), BasisName(b, last));
   else
     s += fmt::format("no basis smaller than the largest ({}) is within it", BasisName(b, last));
-  s += fmt::format("; the last step changed the real parts by {} ({}).\n", Scientific(b.change[last], 1),
+  s += fmt::format("; the last step changed the real parts by {} ({}).\n",
+                   Scientific(b.change[last], 1),
                    b.last_step_converged() ? "converged" : "NOT converged");
   if (b.own >= 0 && b.own < last)
     s += fmt::format("  the case's basis ({}) differs from the largest by {} ({}): {}.\n",
@@ -186,10 +186,8 @@ nlohmann::json ConvergenceJson(const BasisConvergence& b) {
     nlohmann::json modes = nlohmann::json::array();
     for (const ConvergenceRow& r : b.rows)
       if (std::isfinite(r.zeta[i]))
-        modes.push_back({{"mode", r.label},
-                         {"real", r.zeta[i]},
-                         {"imag", r.omega[i]},
-                         {"judged", r.judged}});
+        modes.push_back(
+            {{"mode", r.label}, {"real", r.zeta[i]}, {"imag", r.omega[i]}, {"judged", r.judged}});
     bases.push_back({{b.axis.key, static_cast<int>(b.axis.values[i])},
                      {"ok", p.result.ok()},
                      {"failure", p.result.failure},
@@ -209,10 +207,10 @@ nlohmann::json ConvergenceJson(const BasisConvergence& b) {
                                  ? nlohmann::json(static_cast<int>(b.axis.values[b.converged_from]))
                                  : nlohmann::json()},
           {"last_step_converged", b.last_step_converged()},
-          {"case_basis", b.own >= 0 ? nlohmann::json(static_cast<int>(b.axis.values[b.own]))
-                                    : nlohmann::json()},
-          {"case_basis_converged", b.own >= 0 && b.own < last ? nlohmann::json(b.own_converged())
-                                                              : nlohmann::json()}};
+          {"case_basis",
+           b.own >= 0 ? nlohmann::json(static_cast<int>(b.axis.values[b.own])) : nlohmann::json()},
+          {"case_basis_converged",
+           b.own >= 0 && b.own < last ? nlohmann::json(b.own_converged()) : nlohmann::json()}};
 }
 
 }  // namespace rotoraero

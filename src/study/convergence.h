@@ -33,10 +33,10 @@ struct ConvergenceRow {
 struct BasisConvergence {
   std::string case_name;
   double mu = 0.0;
-  double tolerance = 1e-3;  // on the real parts, per rev
-  SweepAxis axis;           // the bases (values: modes or modes per dof)
-  int own = -1;             // index of the case's own basis in axis.values
-  SweepResult sweep;        // one point per basis, in axis order
+  double tolerance = 1e-3;           // on the real parts, per rev
+  SweepAxis axis;                    // the bases (values: modes or modes per dof)
+  int own = -1;                      // index of the case's own basis in axis.values
+  SweepResult sweep;                 // one point per basis, in axis order
   std::vector<ConvergenceRow> rows;  // "least damped" first, then the labels in natural order
   // Per basis: largest |change| of a judged real part from the previous basis, and from
   // the largest basis (nan for none or a failed analysis).

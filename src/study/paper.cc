@@ -20,9 +20,9 @@ namespace rotoraero {
 using namespace paper;
 
 const std::vector<std::string>& PaperItems() {
-  static const std::vector<std::string> items = {"table1", "fig1", "fig2", "fig3", "fig4",
-                                                 "fig5", "fig6", "fig7", "fig8", "fig9",
-                                                 "fig10", "fig11", "fig12"};
+  static const std::vector<std::string> items = {"table1", "fig1",  "fig2", "fig3", "fig4",
+                                                 "fig5",   "fig6",  "fig7", "fig8", "fig9",
+                                                 "fig10",  "fig11", "fig12"};
   return items;
 }
 
@@ -69,8 +69,8 @@ PaperSummary RunPaper(const PaperOptions& opt) {
   std::map<std::string, Run> runs = AllRuns();
   Report rep(opt);
   rep.summary_.jobs = ResolveJobs(opt.jobs);
-  rep.paper_basis_ = fmt::format("{} coupled modes",
-                                 Baseline(BladeKind::kStiff, {kPaperBasis}).solution.modes);
+  rep.paper_basis_ =
+      fmt::format("{} coupled modes", Baseline(BladeKind::kStiff, {kPaperBasis}).solution.modes);
   rep.converged_basis_ =
       fmt::format("{} coupled modes", Baseline(BladeKind::kStiff, {}).solution.modes);
 
@@ -104,8 +104,10 @@ PaperSummary RunPaper(const PaperOptions& opt) {
     rep.summary_.analyses += static_cast<int>(r.result.points.size());
     // A coupled point without a trim solution is a result of the comparison (reported in
     // REPORT.md), not a failure of the reproduction.
-    if (r.coupled_trim) rep.summary_.trim_failed += r.result.failed();
-    else if (!r.tolerance_study) rep.summary_.failed += r.result.failed();
+    if (r.coupled_trim)
+      rep.summary_.trim_failed += r.result.failed();
+    else if (!r.tolerance_study)
+      rep.summary_.failed += r.result.failed();
   }
   for (const char* family : kFamilies)
     for (const std::string suffix : {"", kConverged}) {
@@ -135,7 +137,8 @@ PaperSummary RunPaper(const PaperOptions& opt) {
   bool heading = false;
   for (const Figure& f : Figures()) {
     if (!has(fmt::format("fig{}", f.number))) continue;
-    if (!heading) rep.md_ += "## Figures 4 to 12: offsets of the centre of mass and aerodynamic centre\n\n";
+    if (!heading)
+      rep.md_ += "## Figures 4 to 12: offsets of the centre of mass and aerodynamic centre\n\n";
     heading = true;
     WriteOffsetFigure(rep, runs, f);
   }

@@ -9,8 +9,12 @@ namespace rotoraero::paper {
 
 const std::vector<Figure>& Figures() {
   static const std::vector<Figure> f = {
-      {4, "stiff-x_I", "lag1", 0,
-       "Stiff in-plane configuration stability; first lag mode; real part of characteristic exponent vs μ",
+      {4,
+       "stiff-x_I",
+       "lag1",
+       0,
+       "Stiff in-plane configuration stability; first lag mode; real part of characteristic "
+       "exponent vs μ",
        true,
        {"with coincident CG and EA (x_I = 0) the first lag mode becomes unstable within the "
         "range of advance ratios considered.",
@@ -18,42 +22,70 @@ const std::vector<Figure>& Figures() {
         "instability (Conclusion 1).",
         "with x_I < 0 the stability of the first lag mode increases, but the blade becomes "
         "unstable in torsion."}},
-      {5, "stiff-x_I", "", 0.3,
+      {5,
+       "stiff-x_I",
+       "",
+       0.3,
        "Stiff in-plane blade configuration; torsional response of the blade tip; μ = 0.3",
        false,
        {"moving the CG behind the EA (x_I < 0) drastically increases the torsional response "
         "(Conclusion 2)."}},
-      {6, "stiff-x_A", "lag1", 0,
-       "Stiff in-plane configuration stability; first lag mode; real part of characteristic exponent vs μ",
+      {6,
+       "stiff-x_A",
+       "lag1",
+       0,
+       "Stiff in-plane configuration stability; first lag mode; real part of characteristic "
+       "exponent vs μ",
        false,
        {"(through Conclusion 3) moving the AC behind the EA (x_A < 0) acts like moving the CG "
         "ahead: it should stabilize the first lag mode and remove its instability."}},
-      {7, "stiff-x_A", "", 0.3,
+      {7,
+       "stiff-x_A",
+       "",
+       0.3,
        "Stiff in-plane blade configuration; torsional response of the blade tip; μ = 0.3",
        false,
        {"moving the AC ahead of the EA (x_A > 0) produces large torsional responses, much as "
         "moving the CG behind the EA."}},
-      {8, "soft-x_I", "torsion1", 0,
-       "Soft in-plane configuration stability; first torsion mode; real part of characteristic exponent vs μ",
+      {8,
+       "soft-x_I",
+       "torsion1",
+       0,
+       "Soft in-plane configuration stability; first torsion mode; real part of characteristic "
+       "exponent vs μ",
        true,
        {"a negative x_I reduces the torsional stability and triggers an instability for μ > 0.4.",
         "a nonzero CG offset of either sign degrades the torsional stability (mild coalescence "
         "of torsion1, 3.14/rev, and flap2, 3.46/rev)."}},
-      {9, "soft-x_I", "", 0.4,
+      {9,
+       "soft-x_I",
+       "",
+       0.4,
        "Soft in-plane blade configuration; torsional response of the blade tip; μ = 0.4",
        false,
        {"as for the stiff blade, moving the CG behind the EA sharply increases the torsional "
         "response (Conclusion 2)."}},
-      {10, "soft-x_A", "torsion1", 0,
-       "Soft in-plane configuration stability; first torsion mode; real part of characteristic exponent vs μ",
+      {10,
+       "soft-x_A",
+       "torsion1",
+       0,
+       "Soft in-plane configuration stability; first torsion mode; real part of characteristic "
+       "exponent vs μ",
        false,
        {"the first torsion mode is strongly destabilized by moving the AC behind the EA "
         "(x_A < 0) and becomes unstable for μ > 0.45."}},
-      {11, "soft-x_A", "flap1", 0,
-       "Soft in-plane configuration stability; first flap mode; real part of characteristic exponent vs μ",
+      {11,
+       "soft-x_A",
+       "flap1",
+       0,
+       "Soft in-plane configuration stability; first flap mode; real part of characteristic "
+       "exponent vs μ",
        false,
        {"no statement in the text beyond the figure."}},
-      {12, "soft-x_A", "", 0.4,
+      {12,
+       "soft-x_A",
+       "",
+       0.4,
        "Soft in-plane blade configuration; torsional response of the blade tip; μ = 0.4",
        false,
        {"moving the AC ahead of the EA is very similar to moving the CG behind it (compare "

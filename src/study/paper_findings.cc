@@ -45,8 +45,7 @@ std::vector<Claim> FigureClaims(const Run& r, const Figure& f) {
   switch (f.number) {
     case 4: {
       auto [mx0, on0] = r.MaxAndOnset(0, "lag1");
-      add(q.at(0),
-          fmt::format("largest ζ_L1 over μ ≤ 0.5 is {} ({}).", F5(mx0), OnsetText(on0)),
+      add(q.at(0), fmt::format("largest ζ_L1 over μ ≤ 0.5 is {} ({}).", F5(mx0), OnsetText(on0)),
           InstabilityVerdict(mx0));
       auto [mxp, onp] = r.MaxAndOnset(0.05, "lag1");
       auto [bp, np] = r.CountBelow(0.05, 0, "lag1");
@@ -154,9 +153,9 @@ std::vector<std::pair<std::string, Claim>> ConclusionClaims(const Families& f) {
           fmt::format("Stiff blade: largest ζ_L1 {} at x_I = 0 and {} at x_I = +0.05 c; the "
                       "offset lowers ζ_L1 at {} of {} advance ratios{}.",
                       F5(mx0), F5(mxp), b, n,
-                      worse.empty() ? ""
-                                    : fmt::format(" (it raises it, less damping, at μ = {})",
-                                                  MuList(worse))),
+                      worse.empty()
+                          ? ""
+                          : fmt::format(" (it raises it, less damping, at μ = {})", MuList(worse))),
           Verdict(mx0 > 0 && mxp < 0 && b == n, mxp < 0)}});
   }
   {
@@ -181,9 +180,9 @@ std::vector<std::pair<std::string, Claim>> ConclusionClaims(const Families& f) {
     for (double mu : FigureMu()) {
       const double l0 = si.Zeta(0, mu, "lag1");
       const double t0 = fi.Zeta(0, mu, "torsion1");
-      const double pairs[][2] = {{si.Zeta(0.05, mu, "lag1") - l0, sa.Zeta(-0.05, mu, "lag1") - l0},
-                                 {fi.Zeta(0.05, mu, "torsion1") - t0,
-                                  fa.Zeta(-0.05, mu, "torsion1") - t0}};
+      const double pairs[][2] = {
+          {si.Zeta(0.05, mu, "lag1") - l0, sa.Zeta(-0.05, mu, "lag1") - l0},
+          {fi.Zeta(0.05, mu, "torsion1") - t0, fa.Zeta(-0.05, mu, "torsion1") - t0}};
       for (const auto& p : pairs) {
         if (!std::isfinite(p[0]) || !std::isfinite(p[1])) continue;
         ++cases;
@@ -214,7 +213,8 @@ Table1Values Table1Of(const Run& r, double value) {
     t.zeta.push_back(z);
     t.diff.push_back(d);
     lz.push_back({e.mode, z});
-    worst = std::isfinite(d) ? std::max(worst, std::abs(d)) : std::numeric_limits<double>::infinity();
+    worst =
+        std::isfinite(d) ? std::max(worst, std::abs(d)) : std::numeric_limits<double>::infinity();
     if (std::isfinite(d)) best = std::min(best, std::abs(d));
   }
   t.worst = worst;

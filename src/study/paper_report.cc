@@ -22,35 +22,38 @@ std::string F5(double x) { return Fixed(x, 5); }
 std::string MethodName(const Run& r) {
   for (const SweepPointResult& p : r.result.points)
     return p.input.solution.method == SolutionMethod::kPropagator ? "propagator method"
-                                                                    : "single-pass integration";
+                                                                  : "single-pass integration";
   return "no run";
 }
 
 // "ten" for 10 (up to twenty), digits beyond.
 std::string Count(int n) {
-  static const char* const kWords[] = {"no", "one", "two", "three", "four", "five", "six",
-                                       "seven", "eight", "nine", "ten", "eleven", "twelve",
-                                       "thirteen", "fourteen", "fifteen", "sixteen",
-                                       "seventeen", "eighteen", "nineteen", "twenty"};
+  static const char* const kWords[] = {
+      "no",       "one",     "two",     "three",     "four",     "five",     "six",
+      "seven",    "eight",   "nine",    "ten",       "eleven",   "twelve",   "thirteen",
+      "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen", "twenty"};
   return n >= 0 && n <= 20 ? kWords[n] : std::to_string(n);
 }
 
 void ExponentFigure(Report& rep, const Run& run, const Figure& f) {
   const std::string name = fmt::format("fig{:02d}", f.number);
-  PlotSpec ps{.title = fmt::format("Fig. {}: {}, {}", f.number,
-                                   run.blade == BladeKind::kStiff ? "stiff in-plane" : "soft in-plane",
-                                   f.mode),
-              .x = "mu", .x_axis = {"advance ratio μ", ""},
+  PlotSpec ps{.title = fmt::format(
+                  "Fig. {}: {}, {}", f.number,
+                  run.blade == BladeKind::kStiff ? "stiff in-plane" : "soft in-plane", f.mode),
+              .x = "mu",
+              .x_axis = {"advance ratio μ", ""},
               .y_axis = {"real part of the exponent ζ (" + f.mode + ")", "1/rev"},
-              .zero_line = true, .shade_unstable = true};
+              .zero_line = true,
+              .shade_unstable = true};
   for (double v : kOffsets)
     ps.series.push_back({"real",
                          {{run.key(), FormatOverrideValue(v)}, {"mode", f.mode}, {"primary", "1"}},
                          OffsetTitle(run, v)});
   rep.Plot(run.id + ".csv", ps, name);
-  rep.md_ += fmt::format("### Figure {}\n\n*{}* (data: `{}.csv`, rows with mode = {} and "
-                         "primary = 1)\n\n",
-                         f.number, f.caption, run.id, f.mode);
+  rep.md_ += fmt::format(
+      "### Figure {}\n\n*{}* (data: `{}.csv`, rows with mode = {} and "
+      "primary = 1)\n\n",
+      f.number, f.caption, run.id, f.mode);
   rep.Image(name, fmt::format("Fig. {}", f.number));
   rep.md_ += "| μ |";
   for (double v : kOffsets) rep.md_ += fmt::format(" {} |", OffsetTitle(run, v));
@@ -67,22 +70,29 @@ void ExponentFigure(Report& rep, const Run& run, const Figure& f) {
 
 void TipFigure(Report& rep, const Run& run, const Figure& f) {
   const std::string name = fmt::format("fig{:02d}", f.number);
-  PlotSpec ps{.title = fmt::format("Fig. {}: {}, tip torsion at μ = {}", f.number,
-                                   run.blade == BladeKind::kStiff ? "stiff in-plane" : "soft in-plane",
-                                   FormatDouble(f.tip_mu)),
-              .x = "psi_deg", .x_axis = {"azimuth ψ", "deg"},
-              .y_axis = {"elastic torsion at the tip φ", "deg"}, .x_min = 0.0, .x_max = 360.0,
-              .x_tic = 45.0, .zero_line = true};
+  PlotSpec ps{
+      .title = fmt::format("Fig. {}: {}, tip torsion at μ = {}", f.number,
+                           run.blade == BladeKind::kStiff ? "stiff in-plane" : "soft in-plane",
+                           FormatDouble(f.tip_mu)),
+      .x = "psi_deg",
+      .x_axis = {"azimuth ψ", "deg"},
+      .y_axis = {"elastic torsion at the tip φ", "deg"},
+      .x_min = 0.0,
+      .x_max = 360.0,
+      .x_tic = 45.0,
+      .zero_line = true};
   for (double v : kOffsets)
     ps.series.push_back({"torsion_deg",
                          {{run.key(), FormatOverrideValue(v)}, {"mu", FormatDouble(f.tip_mu)}},
-                         OffsetTitle(run, v), SeriesStyle::kLines});
+                         OffsetTitle(run, v),
+                         SeriesStyle::kLines});
   rep.Plot(run.id + "_tip.csv", ps, name);
   rep.md_ += fmt::format("### Figure {}\n\n*{}* (data: `{}_tip.csv`, rows with mu = {})\n\n",
                          f.number, f.caption, run.id, FormatDouble(f.tip_mu));
   rep.Image(name, fmt::format("Fig. {}", f.number));
-  rep.md_ += "| configuration | tip torsion min (deg) | max (deg) | peak to peak (deg) |\n"
-             "| --- | --- | --- | --- |\n";
+  rep.md_ +=
+      "| configuration | tip torsion min (deg) | max (deg) | peak to peak (deg) |\n"
+      "| --- | --- | --- | --- |\n";
   for (double v : kOffsets) {
     const SweepPointResult* p = run.At(v, f.tip_mu);
     if (!p || p->result.tip.torsion_deg.empty()) continue;
@@ -139,7 +149,8 @@ void CoupledTrimFigure(Report& rep, const std::map<std::string, Run>& runs, cons
       auto theta0 = [](const SweepPointResult* p) {
         return p && p->result.ok() ? p->result.trim.theta0 * kRadToDeg : kNan;
       };
-      t.AddRow({mu, FormatOverrideValue(x), f.mode, za, zb, std::int64_t{ok ? 1 : 0}, theta0(pr), theta0(pc)});
+      t.AddRow({mu, FormatOverrideValue(x), f.mode, za, zb, std::int64_t{ok ? 1 : 0}, theta0(pr),
+                theta0(pc)});
       a.push_back(za);
       b.push_back(zb);
       where.push_back({x, mu});
@@ -150,15 +161,18 @@ void CoupledTrimFigure(Report& rep, const std::map<std::string, Run>& runs, cons
       }
     }
   rep.Csv(name + ".csv", t);
-  PlotSpec ps{.title = fmt::format("Fig. {}: {}, {}, rigid and coupled trim", f.number,
-                                   c.blade == BladeKind::kStiff ? "stiff in-plane" : "soft in-plane",
-                                   f.mode),
-              .x = "mu", .x_axis = {"advance ratio μ", ""},
+  PlotSpec ps{.title = fmt::format(
+                  "Fig. {}: {}, {}, rigid and coupled trim", f.number,
+                  c.blade == BladeKind::kStiff ? "stiff in-plane" : "soft in-plane", f.mode),
+              .x = "mu",
+              .x_axis = {"advance ratio μ", ""},
               .y_axis = {"real part of the exponent ζ (" + f.mode + ")", "1/rev"},
-              .zero_line = true, .shade_unstable = true};
+              .zero_line = true,
+              .shade_unstable = true};
   for (const char* trim : {"rigid", "coupled"})
     for (double v : kOffsets)
-      ps.series.push_back({trim, {{key, FormatOverrideValue(v)}},
+      ps.series.push_back({trim,
+                           {{key, FormatOverrideValue(v)}},
                            fmt::format("{}, {} trim", OffsetTitle(c, v), trim),
                            trim[0] == 'r' ? SeriesStyle::kLinesPoints : SeriesStyle::kDashed});
   rep.Plot(name + ".csv", ps, name);
@@ -169,8 +183,7 @@ void CoupledTrimFigure(Report& rep, const std::map<std::string, Run>& runs, cons
       "= 0 and `coupled` = nan where the coupled trim has no solution).\n\n",
       f.number, c.BasisName(), MuList(kCoupledMu), MethodName(c), MethodName(rigid), name);
   rep.Image(name, fmt::format("Fig. {}, rigid and coupled trim", f.number));
-  rep.md_ += fmt::format("{} of {} coupled points have no trim solution{}.\n\n", failed,
-                         a.size(),
+  rep.md_ += fmt::format("{} of {} coupled points have no trim solution{}.\n\n", failed, a.size(),
                          failed ? " (missing in the data and the plot, never a value): " +
                                       failures.substr(0, failures.size() - 2)
                                 : "");
@@ -186,9 +199,10 @@ void CoupledTrimFigure(Report& rep, const std::map<std::string, Run>& runs, cons
     rep.md_ += fmt::format("- **Paper:** {}\n  **Rigid trim, this grid:** {} **Verdict: {}.**\n",
                            ra[i].paper, ra[i].ours, ra[i].verdict);
     if (failed)
-      rep.md_ += fmt::format("  **Rigid trim, the {} points the coupled trim solves:** {} "
-                             "**Verdict: {}.**\n",
-                             a.size() - failed, rs[i].ours, rs[i].verdict);
+      rep.md_ += fmt::format(
+          "  **Rigid trim, the {} points the coupled trim solves:** {} "
+          "**Verdict: {}.**\n",
+          a.size() - failed, rs[i].ours, rs[i].verdict);
     rep.md_ += fmt::format(
         "  **Coupled trim:** {} **Verdict: {}** (against the rigid trim at the same points, "
         "the verdict {}{}).\n",
@@ -198,14 +212,13 @@ void CoupledTrimFigure(Report& rep, const std::map<std::string, Run>& runs, cons
             : "");
   }
   const TrimChange d = CompareTrims(a, b);
-  rep.md_ +=
-      d.at < 0 ? "- **Change between the trims:** no point has both values.\n\n"
-               : fmt::format("- **Change between the trims:** ζ ({}) moves by up to {:.5f} per "
-                             "rev from the rigid to the coupled trim ({}, μ = {}: {} and {}), "
-                             "over the {} points with both values.\n\n",
-                             f.mode, d.largest, OffsetTitle(c, where[d.at].first),
-                             FormatDouble(where[d.at].second), F5(a[d.at]), F5(b[d.at]),
-                             d.compared);
+  rep.md_ += d.at < 0 ? "- **Change between the trims:** no point has both values.\n\n"
+                      : fmt::format(
+                            "- **Change between the trims:** ζ ({}) moves by up to {:.5f} per "
+                            "rev from the rigid to the coupled trim ({}, μ = {}: {} and {}), "
+                            "over the {} points with both values.\n\n",
+                            f.mode, d.largest, OffsetTitle(c, where[d.at].first),
+                            FormatDouble(where[d.at].second), F5(a[d.at]), F5(b[d.at]), d.compared);
 }
 
 // Table 1 on one run (at the what-if `value` of its varied key, 0 without): our real
@@ -234,8 +247,9 @@ void WriteTable1(Report& rep, const std::map<std::string, Run>& runs) {
   rep.Csv("table1.csv", t);
   rep.md_ += "\n";
   if (p && p->result.ok()) {
-    rep.md_ += "All our exponents at this point (per rev):\n\n| mode | real | imag |\n| --- | --- "
-               "| --- |\n";
+    rep.md_ +=
+        "All our exponents at this point (per rev):\n\n| mode | real | imag |\n| --- | --- "
+        "| --- |\n";
     for (const IdentifiedMode& m : p->result.modes)
       rep.md_ += fmt::format("| {} | {} | {} |\n", m.label.empty() ? "?" : m.label, F5(m.zeta),
                              F4(m.omega));
@@ -261,14 +275,14 @@ void WriteTable1(Report& rep, const std::map<std::string, Run>& runs) {
 
   // What-if: values the paper does not give, one at a time (the baseline is unchanged).
   CsvTable w({"key", "value", "mode", "real", "ours_vs_A"});
-  std::string rows = fmt::format("| ours (baseline) | {} | {} | {} | {} |\n",
-                                 [&] {
-                                   std::string z;
-                                   for (double x : ours.zeta) z += F5(x) + " / ";
-                                   return z.substr(0, z.size() - 3);
-                                 }(),
-                                 Ratio(pa.torsion, ours.sums.torsion),
-                                 Ratio(pa.flap, ours.sums.flap), PctRange(ours));
+  std::string rows = fmt::format(
+      "| ours (baseline) | {} | {} | {} | {} |\n",
+      [&] {
+        std::string z;
+        for (double x : ours.zeta) z += F5(x) + " / ";
+        return z.substr(0, z.size() - 3);
+      }(),
+      Ratio(pa.torsion, ours.sums.torsion), Ratio(pa.flap, ours.sums.flap), PctRange(ours));
   std::string closest;
   double closest_mean = ours.mean;
   for (const WhatIf& wi : WhatIfs()) {
@@ -301,9 +315,10 @@ void WriteTable1(Report& rep, const std::map<std::string, Run>& runs) {
   rep.md_ += closest.empty()
                  ? "None of these changes brings the table closer to the paper's column (A) on "
                    "average.\n\n"
-                 : fmt::format("Of these, {} brings the table closest to the paper's column (A): "
-                               "mean difference {:.0f} % against {:.0f} % for ours.\n\n",
-                               closest, 100 * closest_mean, 100 * ours.mean);
+                 : fmt::format(
+                       "Of these, {} brings the table closest to the paper's column (A): "
+                       "mean difference {:.0f} % against {:.0f} % for ours.\n\n",
+                       closest, 100 * closest_mean, 100 * ours.mean);
   rep.table1_closest_ = closest;
 }
 
@@ -319,11 +334,15 @@ void WriteFigure1(Report& rep, const Run& v, const Run& vc) {
   for (size_t i = 0; i < ta.psi_deg.size(); ++i)
     t.AddRow({ta.psi_deg[i], ta.torsion_deg[i], b->result.tip.torsion_deg[i]});
   rep.Csv("fig01.csv", t);
-  PlotSpec ps{.title = "Fig. 1: validation, stiff in-plane, tip torsion at μ = " +
-                       FormatDouble(kTable1Mu),
-              .x = "psi_deg", .x_axis = {"azimuth ψ", "deg"},
-              .y_axis = {"elastic torsion at the tip φ", "deg"}, .x_min = 0.0, .x_max = 360.0,
-              .x_tic = 45.0, .zero_line = true};
+  PlotSpec ps{
+      .title = "Fig. 1: validation, stiff in-plane, tip torsion at μ = " + FormatDouble(kTable1Mu),
+      .x = "psi_deg",
+      .x_axis = {"azimuth ψ", "deg"},
+      .y_axis = {"elastic torsion at the tip φ", "deg"},
+      .x_min = 0.0,
+      .x_max = 360.0,
+      .x_tic = 45.0,
+      .zero_line = true};
   ps.series.push_back({"uncoupled", {}, v.BasisName(), SeriesStyle::kLines});
   ps.series.push_back({"coupled", {}, vc.BasisName(), SeriesStyle::kDashed});
   rep.Plot("fig01.csv", ps, "fig01");
@@ -338,15 +357,18 @@ void WriteFigure1(Report& rep, const Run& v, const Run& vc) {
   rep.Image("fig01", "Fig. 1");
   rep.md_ += fmt::format(
       "Our tip torsion lies between {:.3f} and {:.3f} deg with the paper's validation basis "
-      "({}), and between {:.3f} and {:.3f} deg with {}. The paper shows its two programs' curves (GFEM and GG) agreeing "
+      "({}), and between {:.3f} and {:.3f} deg with {}. The paper shows its two programs' curves "
+      "(GFEM and GG) agreeing "
       "closely; their values are not given in the text, so we cannot compare numbers. "
       "**Verdict: not comparable numerically** (shape only, from the printed figure).\n\n",
       lo, hi, v.BasisName(), lo6, hi6, vc.BasisName());
-  rep.findings_.push_back({"Fig. 1",
-                           {kFigure1Statement,
-                            fmt::format("tip torsion {:.2f} to {:.2f} deg.", lo, hi),
-                            "not comparable (no numbers in the paper's text)"},
-                           v.BasisName(), {}, ""});
+  rep.findings_.push_back(
+      {"Fig. 1",
+       {kFigure1Statement, fmt::format("tip torsion {:.2f} to {:.2f} deg.", lo, hi),
+        "not comparable (no numbers in the paper's text)"},
+       v.BasisName(),
+       {},
+       ""});
 }
 
 void WriteFigure2(Report& rep, const std::map<std::string, Run>& runs) {
@@ -370,8 +392,11 @@ void WriteFigure2(Report& rep, const std::map<std::string, Run>& runs) {
   }
   rep.Csv("fig02.csv", t);
   PlotSpec ps{.title = fmt::format("Fig. 2: share of CPU time by phase ({} analyses)", n),
-              .x = "index", .x_axis = {"phase", ""}, .y_axis = {"share of CPU time", "%"},
-              .x_tic_labels = "phase", .y_min = 0.0};
+              .x = "index",
+              .x_axis = {"phase", ""},
+              .y_axis = {"share of CPU time", "%"},
+              .x_tic_labels = "phase",
+              .y_min = 0.0};
   ps.series.push_back({"percent", {}, "", SeriesStyle::kBoxes});
   rep.Plot("fig02.csv", ps, "fig02");
   rep.Image("fig02", "Fig. 2");
@@ -413,15 +438,16 @@ void WriteFigure2(Report& rep, const std::map<std::string, Run>& runs) {
       "\n\n",
       kFigure2Text, 100 * solver, 100 * aero, static_cast<double>(mevals) * per_it,
       static_cast<double>(fevals) * per_it, states, states, states, states * states + states,
-      tabulation, automatic ? "exact (automatic differentiation)" : "finite differences",
-      verdict);
+      tabulation, automatic ? "exact (automatic differentiation)" : "finite differences", verdict);
   rep.findings_.push_back(
       {"Fig. 2",
        {kFigure2Statement,
         fmt::format("integrator, Floquet and bookkeeping: {:.0f} %; aerodynamic terms: {:.0f} %.",
                     100 * solver, 100 * aero),
         verdict},
-       runs.at(kFigureRuns[0]).BasisName(), {}, ""});
+       runs.at(kFigureRuns[0]).BasisName(),
+       {},
+       ""});
 }
 
 void WriteFigure3(Report& rep, const std::map<std::string, Run>& runs) {
@@ -469,8 +495,11 @@ void WriteFigure3(Report& rep, const std::map<std::string, Run>& runs) {
       FormatDouble(kTolerances.back()), loose.converged, loose.runs, loose.max_dzeta);
   rep.Csv("fig03.csv", t);
   PlotSpec ps{.title = "Fig. 3: right-hand-side evaluations per quasilinearization iteration",
-              .x = "e_R", .x_axis = {"relative error bound e_R (= e_A)", ""},
-              .y_axis = {"function evaluations per iteration", ""}, .x_log = true, .y_min = 0.0};
+              .x = "e_R",
+              .x_axis = {"relative error bound e_R (= e_A)", ""},
+              .y_axis = {"function evaluations per iteration", ""},
+              .x_log = true,
+              .y_min = 0.0};
   ps.series.push_back({"min", {}, "minimum"});
   ps.series.push_back({"mean", {}, "average"});
   ps.series.push_back({"max", {}, "maximum"});
@@ -490,11 +519,12 @@ void WriteFigure3(Report& rep, const std::map<std::string, Run>& runs) {
   const double default_tolerance = SolutionOptions{}.tolerance;
   std::string ours = v.falls ? "the count falls as e_R is relaxed, as in the paper"
                              : "the count does not fall steadily as e_R is relaxed";
-  ours += fmt::format("; at e_R = {} {} of {} runs converge and the real parts move by up to "
-                      "{:.1e} per rev (we call that acceptable when most runs converge and "
-                      "|Δζ| ≤ {})",
-                      FormatDouble(loose.tolerance), loose.converged, loose.runs,
-                      loose.max_dzeta, kAcceptableDzeta);
+  ours += fmt::format(
+      "; at e_R = {} {} of {} runs converge and the real parts move by up to "
+      "{:.1e} per rev (we call that acceptable when most runs converge and "
+      "|Δζ| ≤ {})",
+      FormatDouble(loose.tolerance), loose.converged, loose.runs, loose.max_dzeta,
+      kAcceptableDzeta);
   ours += v.acceptable ? ", so the accuracy claim holds" : ", so the accuracy claim does not hold";
   if (loose.converged < loose.runs) {
     // How the runs that do not converge end: at the iteration limit, or failed.
@@ -504,18 +534,20 @@ void WriteFigure3(Report& rep, const std::map<std::string, Run>& runs) {
         if (Same(p.point.values[0].value, loose.tolerance) && !p.result.ok() &&
             p.result.response.iterations() >= kToleranceStudyIterations)
           ++at_limit;
-    ours += fmt::format(" ({} of the {} that do not converge stop at the {}-iteration limit; a "
-                        "loose tolerance lets the global error of the small modal coordinates "
-                        "exceed the quasilinearization tolerance: docs/solvers.md)",
-                        at_limit, loose.runs - loose.converged, kToleranceStudyIterations);
+    ours += fmt::format(
+        " ({} of the {} that do not converge stop at the {}-iteration limit; a "
+        "loose tolerance lets the global error of the small modal coordinates "
+        "exceed the quasilinearization tolerance: docs/solvers.md)",
+        at_limit, loose.runs - loose.converged, kToleranceStudyIterations);
   }
-  rep.md_ += fmt::format(
-      "**Paper:** {} **Ours:** {}. Our default is e_R = {}. **Verdict: {}.**\n\n",
-      kFigure3Text, ours, FormatDouble(default_tolerance), v.verdict);
+  rep.md_ +=
+      fmt::format("**Paper:** {} **Ours:** {}. Our default is e_R = {}. **Verdict: {}.**\n\n",
+                  kFigure3Text, ours, FormatDouble(default_tolerance), v.verdict);
   rep.findings_.push_back({"Fig. 3",
-                           {kFigure3Statement,
-                            loosest + ".", v.verdict},
-                           runs.at("tolerance-stiff").BasisName(), {}, ""});
+                           {kFigure3Statement, loosest + ".", v.verdict},
+                           runs.at("tolerance-stiff").BasisName(),
+                           {},
+                           ""});
 }
 
 void WriteConvergence(Report& rep, const std::map<std::string, Run>& runs) {
@@ -588,10 +620,9 @@ void WriteConvergence(Report& rep, const std::map<std::string, Run>& runs) {
       kConvergenceText, st.converged, st.runs, st.min_iterations, st.max_iterations, st.total,
       st.mean(), FormatDouble(SolutionOptions{}.ql_tolerance), FormatCompact(kLooseChange),
       loose_mn, loose_mx, loose_total,
-      st.converged == st.runs
-          ? fmt::format("reproduced (convergence in every case; {})",
-                        IterationComparison(st.mean()))
-          : "not reproduced");
+      st.converged == st.runs ? fmt::format("reproduced (convergence in every case; {})",
+                                            IterationComparison(st.mean()))
+                              : "not reproduced");
   // The same procedures with the converged basis.
   ConvergenceStats cs{.min_iterations = 1 << 30};
   for (const char* id : kFamilies) {
@@ -615,9 +646,9 @@ void WriteConvergence(Report& rep, const std::map<std::string, Run>& runs) {
                            cs.runs ? ConvergenceClaim(cs) : Claim{},
                            cs.runs ? c0.BasisName() : ""});
   if (cs.runs)
-    rep.md_ += fmt::format("With {}: {} of {} converge, in {} to {} iterations.\n\n",
-                           c0.BasisName(), cs.converged, cs.runs, cs.min_iterations,
-                           cs.max_iterations);
+    rep.md_ +=
+        fmt::format("With {}: {} of {} converge, in {} to {} iterations.\n\n", c0.BasisName(),
+                    cs.converged, cs.runs, cs.min_iterations, cs.max_iterations);
 }
 
 // "Where we differ", every sentence about our numbers computed from the runs.
@@ -672,12 +703,11 @@ void WriteDifferences(Report& rep, const std::map<std::string, Run>& runs) {
       const char* mode;
     };
     using F = Families;
-    const Item items[] = {{F::kSi, -0.05, "lag1"},     {F::kSi, 0, "lag1"},
-                          {F::kSi, 0.05, "lag1"},      {F::kSa, -0.05, "lag1"},
-                          {F::kSa, 0.05, "lag1"},      {F::kSi, -0.05, "torsion1"},
-                          {F::kFi, -0.05, "torsion1"}, {F::kFi, 0, "torsion1"},
-                          {F::kFi, 0.05, "torsion1"},  {F::kFa, -0.05, "torsion1"},
-                          {F::kFa, 0.05, "torsion1"}};
+    const Item items[] = {
+        {F::kSi, -0.05, "lag1"},     {F::kSi, 0, "lag1"},       {F::kSi, 0.05, "lag1"},
+        {F::kSa, -0.05, "lag1"},     {F::kSa, 0.05, "lag1"},    {F::kSi, -0.05, "torsion1"},
+        {F::kFi, -0.05, "torsion1"}, {F::kFi, 0, "torsion1"},   {F::kFi, 0.05, "torsion1"},
+        {F::kFa, -0.05, "torsion1"}, {F::kFa, 0.05, "torsion1"}};
     for (const Item& it : items) {
       const Run& r = p.Get(it.run);
       const double z = r.MaxAndOnset(it.value, it.mode).first;
@@ -689,9 +719,10 @@ void WriteDifferences(Report& rep, const std::map<std::string, Run>& runs) {
       if (std::isfinite(z) && std::isfinite(zc) && (z >= 0) != (zc >= 0)) ++sign_differs;
     }
     rep.md_ += near.empty()
-                   ? fmt::format("- **Near-neutral modes.** No mode of the figures has its "
-                                 "largest real part within {} per rev of neutral.\n",
-                                 kNeutralBand)
+                   ? fmt::format(
+                         "- **Near-neutral modes.** No mode of the figures has its "
+                         "largest real part within {} per rev of neutral.\n",
+                         kNeutralBand)
                    : fmt::format(
                          "- **Near-neutral modes.** Largest real part over μ ≤ 0.5 within {} "
                          "per rev of neutral: {}{}; so close to neutral, whether they cross "
@@ -770,8 +801,10 @@ void WriteConclusions(Report& rep, const std::map<std::string, Run>& runs) {
 
 void WriteOffsetFigure(Report& rep, const std::map<std::string, Run>& runs, const Figure& f) {
   const Run& r = runs.at(f.run);
-  if (f.mode.empty()) TipFigure(rep, r, f);
-  else ExponentFigure(rep, r, f);
+  if (f.mode.empty())
+    TipFigure(rep, r, f);
+  else
+    ExponentFigure(rep, r, f);
   AddFindings(rep, runs, f);
   if (f.coupled_trim) CoupledTrimFigure(rep, runs, f);
 }
@@ -812,24 +845,26 @@ void WriteReportFiles(Report& rep, const std::vector<std::string>& items, const 
       rep.summary_.analyses, rep.summary_.seconds, rep.summary_.jobs, elements, paper_basis,
       converged_basis, FormatDouble(stiff.rotor.lock_number), FormatDouble(stiff.rotor.solidity),
       FormatDouble(stiff.rotor.thrust_coefficient),
-      stiff.trim.type == TrimType::kPropulsive ? "propulsive trim" : "not the paper's trim",
-      rules, table);
+      stiff.trim.type == TrimType::kPropulsive ? "propulsive trim" : "not the paper's trim", rules,
+      table);
   if (rep.summary_.no_gnuplot)
-    head += "*gnuplot was not found: the data and the plot scripts (.gp) are written, the "
-            "images are not.*\n\n";
+    head +=
+        "*gnuplot was not found: the data and the plot scripts (.gp) are written, the "
+        "images are not.*\n\n";
   // SUMMARY.md: the table alone, with nothing that changes from run to run but the results
   // (no times), for the README (tests/verification/baselines/SUMMARY.md).
   WriteFileAtomic(opt.output / "SUMMARY.md",
-                  fmt::format("# Celi & Friedmann (1988) by rotoraero: summary\n\n"
-                              "Written by `rotoraero paper` (items: {}); the full report with "
-                              "every number is its REPORT.md. The paper's basis: {}; the "
-                              "converged basis: {}.\n\n{}{}\n",
-                              [&] {
-                                std::string l;
-                                for (const auto& i : items) l += (l.empty() ? "" : ", ") + i;
-                                return l;
-                              }(),
-                              paper_basis, converged_basis, rules, table));
+                  fmt::format(
+                      "# Celi & Friedmann (1988) by rotoraero: summary\n\n"
+                      "Written by `rotoraero paper` (items: {}); the full report with "
+                      "every number is its REPORT.md. The paper's basis: {}; the "
+                      "converged basis: {}.\n\n{}{}\n",
+                      [&] {
+                        std::string l;
+                        for (const auto& i : items) l += (l.empty() ? "" : ", ") + i;
+                        return l;
+                      }(),
+                      paper_basis, converged_basis, rules, table));
   rep.summary_.files.push_back(opt.output / "SUMMARY.md");
   WriteFileAtomic(opt.output / "REPORT.md", head + rep.md_);
   rep.summary_.files.insert(rep.summary_.files.begin(), opt.output / "REPORT.md");

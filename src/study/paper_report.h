@@ -21,7 +21,7 @@ struct Finding {
   std::string item;  // "Fig. 4"
   Claim claim;       // with the paper's basis
   std::string basis;
-  Claim converged;   // with the converged basis (ours, verdict empty: not run)
+  Claim converged;  // with the converged basis (ours, verdict empty: not run)
   std::string converged_basis;
 };
 
@@ -32,7 +32,8 @@ class Report {
   void Plot(const std::string& data, const PlotSpec& spec, const std::string& name) {
     if (!opt_.plots) return;
     PlotResult r = WritePlot(opt_.output / data, spec, name);
-    if (r.status == PlotStatus::kNoGnuplot) summary_.no_gnuplot = true;
+    if (r.status == PlotStatus::kNoGnuplot)
+      summary_.no_gnuplot = true;
     else if (r.status == PlotStatus::kFailed && summary_.plot_warning.empty())
       summary_.plot_warning = r.message;
   }
@@ -53,9 +54,8 @@ class Report {
                       : fmt::format("- **Paper:** {}\n", a.paper);
     md_ += fmt::format("  **Ours ({}):** {} **Verdict: {}.**\n", basis, a.ours, a.verdict);
     if (c && !c->ours.empty())
-      md_ += fmt::format("  **With {}:** {} **Verdict: {}** (the verdict {}).\n",
-                         converged_basis, c->ours, c->verdict,
-                         Survival(a.verdict, c->verdict));
+      md_ += fmt::format("  **With {}:** {} **Verdict: {}** (the verdict {}).\n", converged_basis,
+                         c->ours, c->verdict, Survival(a.verdict, c->verdict));
   }
 
   const PaperOptions& opt_;

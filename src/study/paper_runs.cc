@@ -5,8 +5,8 @@
 
 #include <fmt/format.h>
 
-#include "io/case_reader.h"
 #include "core/format.h"
+#include "io/case_reader.h"
 #include "study/baseline_cases.h"
 
 namespace rotoraero::paper {
@@ -133,8 +133,8 @@ Run AssembleFamily(const std::string& id, const Run& baseline, const Run& offset
   for (int vi = 0; vi < static_cast<int>(kOffsets.size()); ++vi) {
     const double v = kOffsets[vi];
     for (int m = 0; m < nmu; ++m) {
-      SweepPointResult p = v == 0.0 ? baseline.result.points[m]
-                                    : offsets.result.points[(v < 0 ? 0 : 1) * nmu + m];
+      SweepPointResult p =
+          v == 0.0 ? baseline.result.points[m] : offsets.result.points[(v < 0 ? 0 : 1) * nmu + m];
       p.point.index = vi * nmu + m;
       p.point.values = {{FamilyKey(id), FormatOverrideValue(v), v, vi}};
       f.result.points.push_back(std::move(p));

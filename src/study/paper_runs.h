@@ -127,9 +127,9 @@ struct Run {
 // +0.05 c), each assembled from its blade's baseline run and its offsets run, so the
 // baseline is computed once per blade.
 inline constexpr const char* kFamilies[] = {"stiff-x_I", "stiff-x_A", "soft-x_I", "soft-x_A"};
-inline constexpr const char* kFigureRuns[] = {"stiff-baseline", "stiff-x_I-offsets",
+inline constexpr const char* kFigureRuns[] = {"stiff-baseline",    "stiff-x_I-offsets",
                                               "stiff-x_A-offsets", "soft-baseline",
-                                              "soft-x_I-offsets", "soft-x_A-offsets"};
+                                              "soft-x_I-offsets",  "soft-x_A-offsets"};
 
 std::string BladeName(const std::string& family);  // "stiff"
 std::string FamilyKey(const std::string& family);  // "blade.x_I"

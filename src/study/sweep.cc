@@ -46,8 +46,7 @@ void CrossCheckLabels(const AnalysisResult& previous, AnalysisResult* r) {
         match = &p;
       }
     }
-    if (!match || match->label == m.label || match->label.empty() || best < 0.9 ||
-        best < own + 0.2)
+    if (!match || match->label == m.label || match->label.empty() || best < 0.9 || best < own + 0.2)
       continue;
     m.ambiguous = true;
     m.note += (m.note.empty() ? "" : "; ") +

@@ -10,12 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "analysis/analysis.h"
 #include "analysis/case.h"
-#include "io/case_reader.h"
 #include "fem/structure.h"
 #include "io/case_reader.h"
 #include "io/sweep_spec.h"
-#include "analysis/analysis.h"
 
 namespace rotoraero {
 

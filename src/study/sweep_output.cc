@@ -75,19 +75,18 @@ CsvTable SweepExponentTable(const SweepSpec& spec, const SweepResult& r) {
       // The least damped exponent carrying the label (a real pair has two).
       bool primary = !m.label.empty();
       for (const IdentifiedMode& o : a.modes)
-        if (&o != &m && o.label == m.label &&
-            (o.zeta > m.zeta || (o.zeta == m.zeta && &o < &m)))
+        if (&o != &m && o.label == m.label && (o.zeta > m.zeta || (o.zeta == m.zeta && &o < &m)))
           primary = false;
       auto row = KeyCells(p);
       row.insert(row.end(), {m.label.empty() ? std::string("?") : m.label, m.zeta, m.omega,
-                             std::int64_t{primary ? 1 : 0}, conv,
-                             std::int64_t{m.ambiguous ? 1 : 0}, m.participation, a.failure});
+                             std::int64_t{primary ? 1 : 0}, conv, std::int64_t{m.ambiguous ? 1 : 0},
+                             m.participation, a.failure});
       t.AddRow(std::move(row));
       if (m.locked) {  // the second real multiplier of a locked pair (one entry in `modes`)
         auto second = KeyCells(p);
-        second.insert(second.end(), {m.label, m.locked_zeta, m.omega, std::int64_t{0}, conv,
-                                     std::int64_t{m.ambiguous ? 1 : 0}, m.participation,
-                                     a.failure});
+        second.insert(second.end(),
+                      {m.label, m.locked_zeta, m.omega, std::int64_t{0}, conv,
+                       std::int64_t{m.ambiguous ? 1 : 0}, m.participation, a.failure});
         t.AddRow(std::move(second));
       }
     }
@@ -96,21 +95,21 @@ CsvTable SweepExponentTable(const SweepSpec& spec, const SweepResult& r) {
 }
 
 CsvTable SweepPointTable(const SweepSpec& spec, const SweepResult& r) {
-  CsvTable t(KeyColumns(spec, {"ok", "theta0_deg", "theta1c_deg", "theta1s_deg", "alpha_deg",
-                               "lambda", "iterations", "function_evaluations", "seconds",
-                               "failure"}));
+  CsvTable t(
+      KeyColumns(spec, {"ok", "theta0_deg", "theta1c_deg", "theta1s_deg", "alpha_deg", "lambda",
+                        "iterations", "function_evaluations", "seconds", "failure"}));
   for (const SweepPointResult& p : r.points) {
     const AnalysisResult& a = p.result;
     const TrimResult& tr = a.trim;
     const bool trimmed = tr.converged();
     auto row = KeyCells(p);
-    row.insert(row.end(),
-               {std::int64_t{a.ok() ? 1 : 0}, trimmed ? tr.theta0 * kRadToDeg : kNan,
-                trimmed ? tr.theta1c * kRadToDeg : kNan, trimmed ? tr.theta1s * kRadToDeg : kNan,
-                trimmed ? tr.alpha_R * kRadToDeg : kNan, trimmed ? tr.lambda : kNan,
-                static_cast<std::int64_t>(a.response.iterations()),
-                static_cast<std::int64_t>(a.response.function_evaluations()), p.seconds,
-                a.failure});
+    row.insert(
+        row.end(),
+        {std::int64_t{a.ok() ? 1 : 0}, trimmed ? tr.theta0 * kRadToDeg : kNan,
+         trimmed ? tr.theta1c * kRadToDeg : kNan, trimmed ? tr.theta1s * kRadToDeg : kNan,
+         trimmed ? tr.alpha_R * kRadToDeg : kNan, trimmed ? tr.lambda : kNan,
+         static_cast<std::int64_t>(a.response.iterations()),
+         static_cast<std::int64_t>(a.response.function_evaluations()), p.seconds, a.failure});
     t.AddRow(std::move(row));
   }
   return t;
@@ -228,7 +227,8 @@ SweepOutput WriteSweepOutput(const std::filesystem::path& dir, const std::string
   const bool one_line = lines.size() == 1;
   auto plot = [&](const std::string& data, const PlotSpec& ps, const std::string& name) {
     PlotResult pr = WritePlot(dir / data, ps, name);
-    if (pr.status == PlotStatus::kNoGnuplot) out.no_gnuplot = true;
+    if (pr.status == PlotStatus::kNoGnuplot)
+      out.no_gnuplot = true;
     else if (pr.status == PlotStatus::kFailed && out.plot_warning.empty())
       out.plot_warning = pr.message;
     out.plots.push_back(pr);
@@ -243,8 +243,11 @@ SweepOutput WriteSweepOutput(const std::filesystem::path& dir, const std::string
   };
   for (const std::string& label : labels) {
     PlotSpec ps{.title = case_name + ": " + label + ", real part of the characteristic exponent",
-                .x = "mu", .x_axis = mu_axis, .y_axis = {"real part ζ", "1/rev"},
-                .zero_line = true, .shade_unstable = true};
+                .x = "mu",
+                .x_axis = mu_axis,
+                .y_axis = {"real part ζ", "1/rev"},
+                .zero_line = true,
+                .shade_unstable = true};
     for (int first : lines)
       ps.series.push_back({"real", mode_filters(first, label),
                            one_line ? label : LineTitle(r.points[first].point)});
@@ -255,7 +258,9 @@ SweepOutput WriteSweepOutput(const std::filesystem::path& dir, const std::string
     const std::string title = LineTitle(r.points[lines[l]].point);
     PlotSpec ps{.title = case_name + (title.empty() ? "" : ", " + title) +
                          ": frequencies of the Floquet exponents",
-                .x = "mu", .x_axis = mu_axis, .y_axis = {"imaginary part ω", "1/rev"},
+                .x = "mu",
+                .x_axis = mu_axis,
+                .y_axis = {"imaginary part ω", "1/rev"},
                 .y_min = 0.0};
     for (const std::string& label : labels)
       ps.series.push_back({"imag", mode_filters(lines[l], label), label});
@@ -271,15 +276,19 @@ SweepOutput WriteSweepOutput(const std::filesystem::path& dir, const std::string
     for (double m : mus)
       if (std::abs(m - target) < std::abs(mu - target)) mu = m;
     PlotSpec ps{.title = fmt::format("{}: tip torsion at μ = {}", case_name, FormatDouble(mu)),
-                .x = "psi_deg", .x_axis = {"azimuth ψ", "deg"},
-                .y_axis = {"elastic torsion at the tip φ", "deg"}, .x_min = 0.0, .x_max = 360.0,
-                .x_tic = 45.0, .zero_line = true};
+                .x = "psi_deg",
+                .x_axis = {"azimuth ψ", "deg"},
+                .y_axis = {"elastic torsion at the tip φ", "deg"},
+                .x_min = 0.0,
+                .x_max = 360.0,
+                .x_tic = 45.0,
+                .zero_line = true};
     for (int first : lines) {
       std::vector<PlotFilter> where = LineFilters(r.points[first].point);
       where.push_back({"mu", FormatDouble(mu)});
       const std::string title = LineTitle(r.points[first].point);
-      ps.series.push_back({"torsion_deg", where, one_line ? "tip torsion" : title,
-                           SeriesStyle::kLines});
+      ps.series.push_back(
+          {"torsion_deg", where, one_line ? "tip torsion" : title, SeriesStyle::kLines});
     }
     plot("tip_response.csv", ps, "tip_torsion");
   }

@@ -26,8 +26,7 @@ CsvTable SweepExponentTable(const SweepSpec& spec, const SweepResult& r);
 CsvTable SweepPointTable(const SweepSpec& spec, const SweepResult& r);
 // point, <varied keys>, mu, psi_deg, flap, lag, torsion_deg.
 CsvTable SweepTipTable(const SweepSpec& spec, const SweepResult& r);
-nlohmann::json SweepJson(const std::string& case_name, const SweepSpec& spec,
-                         const SweepResult& r);
+nlohmann::json SweepJson(const std::string& case_name, const SweepSpec& spec, const SweepResult& r);
 
 // Mode labels found in the sweep, sorted (flap1, flap2, lag1, ...); "?" excluded.
 std::vector<std::string> SweepModeLabels(const SweepResult& r);

@@ -15,7 +15,7 @@ constexpr std::uint32_t kMagic = 0x52415032;  // "RAP2"
 class Writer {
  public:
   template <class T>
-    requires std::is_arithmetic_v<T>
+  requires std::is_arithmetic_v<T>
   void Put(T v) {
     char b[sizeof(T)];
     std::memcpy(b, &v, sizeof(T));
@@ -50,8 +50,7 @@ class Reader {
  public:
   explicit Reader(std::string_view in) : in_(in) {}
   template <class T>
-    requires std::is_arithmetic_v<T>
-  T Get() {
+  requires std::is_arithmetic_v<T> T Get() {
     Need(sizeof(T));
     T v;
     std::memcpy(&v, in_.data() + at_, sizeof(T));
@@ -119,8 +118,8 @@ void Get(Reader& r, SolverSummary* s) {
     Reader::Fail();
   std::string message;
   r.Get(&message);
-  *s = SolverSummary{static_cast<Termination>(termination),
-                     static_cast<TerminationReason>(reason), std::move(message)};
+  *s = SolverSummary{static_cast<Termination>(termination), static_cast<TerminationReason>(reason),
+                     std::move(message)};
 }
 
 void Put(Writer& w, const TrimResult& t) {

@@ -30,16 +30,16 @@ void Differences(const PeriodicSystem& system, double psi, const Eigen::VectorXd
 
 }  // namespace
 
-void FiniteDifferenceJacobians(const PeriodicSystem& system, double psi,
-                               const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
-                               Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot, double step) {
+void FiniteDifferenceJacobians(const PeriodicSystem& system, double psi, const Eigen::VectorXd& q,
+                               const Eigen::VectorXd& qdot, Eigen::MatrixXd* dFdq,
+                               Eigen::MatrixXd* dFdqdot, double step) {
   const int n = system.size();
   if (q.size() != n || qdot.size() != n)
     throw UsageError("FiniteDifferenceJacobians: q and q' must have the system's size " +
-                                std::to_string(n));
+                     std::to_string(n));
   if (!(step > 0.0))
     throw UsageError("FiniteDifferenceJacobians: the step must be > 0, got " +
-                                std::to_string(step));
+                     std::to_string(step));
   if (dFdq) Differences(system, psi, q, qdot, 0, step, dFdq);
   if (dFdqdot) Differences(system, psi, q, qdot, 1, step, dFdqdot);
 }

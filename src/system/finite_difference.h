@@ -18,9 +18,8 @@ inline constexpr double kCentralDifferenceStep = 6.0554544523933395e-6;
 // dF/dq and dF/dq' (either may be null) by central differences of the value of `system`
 // (2 n evaluations per non-null Jacobian). Throws UsageError (core/error.h) unless q and q'
 // have size n and step > 0.
-void FiniteDifferenceJacobians(const PeriodicSystem& system, double psi,
-                               const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
-                               Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot,
-                               double step = kCentralDifferenceStep);
+void FiniteDifferenceJacobians(const PeriodicSystem& system, double psi, const Eigen::VectorXd& q,
+                               const Eigen::VectorXd& qdot, Eigen::MatrixXd* dFdq,
+                               Eigen::MatrixXd* dFdqdot, double step = kCentralDifferenceStep);
 
 }  // namespace rotoraero

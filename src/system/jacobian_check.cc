@@ -35,8 +35,7 @@ JacobianCheckResult CheckJacobians(const PeriodicSystem& system,
 
 std::vector<JacobianCheckPoint> JacobianCheckPoints(int size, int count, double amplitude,
                                                     unsigned seed) {
-  if (size < 1 || count < 1)
-    throw UsageError("JacobianCheckPoints: size and count must be >= 1");
+  if (size < 1 || count < 1) throw UsageError("JacobianCheckPoints: size and count must be >= 1");
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-amplitude, amplitude);
   std::vector<JacobianCheckPoint> points(count);

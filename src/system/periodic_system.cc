@@ -24,8 +24,8 @@ void PeriodicSystem::Evaluate(double psi, const Eigen::VectorXd& q, const Eigen:
   const int n = size();
   if (q.size() != n || qdot.size() != n)
     throw UsageError("PeriodicSystem::Evaluate: q and q' must have the system's size " +
-                                std::to_string(n) + ", got " + std::to_string(q.size()) +
-                                " and " + std::to_string(qdot.size()));
+                     std::to_string(n) + ", got " + std::to_string(q.size()) + " and " +
+                     std::to_string(qdot.size()));
   if (dFdq || dFdqdot) {
     DoEvaluateJacobians(psi, q, qdot, F, dFdq, dFdqdot);
   } else if (F) {

@@ -18,13 +18,18 @@ TEST(SectionModelFactoryTest, Names) {
 }
 
 TEST(SectionModelFactoryTest, MakesTheQuasiSteadyModel) {
-  const AirfoilCoefficients airfoil{.lift_slope = 5.7, .drag_coefficient = 0.012,
-                                    .moment_coefficient = -0.01};
+  const AirfoilCoefficients airfoil{
+      .lift_slope = 5.7, .drag_coefficient = 0.012, .moment_coefficient = -0.01};
   const auto model = MakeSectionModel({}, airfoil);
   const QuasiSteadyAero direct(5.7, 0.012, -0.01);
   EXPECT_EQ(model->num_states(), 0);
-  const SectionKinematics<double> k{.u_R = 0.01, .u_T = 0.7, .u_P = 0.04, .pitch_rate = 0.02,
-                                    .u_P_dot = -0.1, .pitch_accel = 0.05, .r = 0.7};
+  const SectionKinematics<double> k{.u_R = 0.01,
+                                    .u_T = 0.7,
+                                    .u_P = 0.04,
+                                    .pitch_rate = 0.02,
+                                    .u_P_dot = -0.1,
+                                    .pitch_accel = 0.05,
+                                    .r = 0.7};
   const SectionGeometry g{.chord = 0.055, .x_A = 0.0};
   const SectionLoads<double> a = model->Loads(k, g, 1.2), b = direct.Loads(k, g, 1.2);
   EXPECT_EQ(a.f_eta, b.f_eta);

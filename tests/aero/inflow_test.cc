@@ -41,8 +41,8 @@ TEST(GlauertInflowTest, TiltedDiskMatchesReferenceRoots) {
   };
   const Case cases[] = {
       {0.005, 0.1, 0.0, 0.024293413587832282},
-      {0.005, 0.3, -5.0, 0.034525289596586816},   // nose down: more inflow
-      {0.008, 0.2, 3.0, 0.0094959389724264321},   // nose up: less inflow
+      {0.005, 0.3, -5.0, 0.034525289596586816},  // nose down: more inflow
+      {0.008, 0.2, 3.0, 0.0094959389724264321},  // nose up: less inflow
       {0.005, 0.5, -10.0, 0.093079041951473952},
   };
   for (const Case& c : cases) {

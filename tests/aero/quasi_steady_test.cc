@@ -122,12 +122,18 @@ TEST(QuasiSteadyAeroTest, AutomaticDerivativesMatchCentralDifferences) {
     const SectionKinematics<double> k0 = SampleKinematics();
     auto field = [](auto& k, int i) -> auto& {
       switch (i) {
-        case 0: return k.u_R;
-        case 1: return k.u_T;
-        case 2: return k.u_P;
-        case 3: return k.pitch_rate;
-        case 4: return k.u_P_dot;
-        default: return k.pitch_accel;
+        case 0:
+          return k.u_R;
+        case 1:
+          return k.u_T;
+        case 2:
+          return k.u_P;
+        case 3:
+          return k.pitch_rate;
+        case 4:
+          return k.u_P_dot;
+        default:
+          return k.pitch_accel;
       }
     };
     SectionKinematics<Ad> ka;
@@ -204,9 +210,9 @@ TEST(QuasiSteadyAeroTest, ReproducesGreenbergTheodorsenLoads) {
     k.pitch_accel = alpha_ddot;
     const SectionLoads<double> f = aero.Loads(k, {kChord, x_a}, rho);
     const double w34 = h_dot + u * alpha + b * (0.5 - ah) * alpha_dot;
-    const double lift = kPi * rho * b * b * (h_ddot + u * alpha_dot + u_dot * alpha -
-                                             b * ah * alpha_ddot) +
-                        2.0 * kPi * rho * u * b * w34;
+    const double lift =
+        kPi * rho * b * b * (h_ddot + u * alpha_dot + u_dot * alpha - b * ah * alpha_ddot) +
+        2.0 * kPi * rho * u * b * w34;
     const double moment = kPi * rho * b * b *
                               (b * ah * (h_ddot + u_dot * alpha) - u * b * (0.5 - ah) * alpha_dot -
                                b * b * (0.125 + ah * ah) * alpha_ddot) +
@@ -266,12 +272,11 @@ TEST(QuasiSteadyAeroTest, ReversedFlowLoadsAreThoseOfTheReversedAirfoil) {
     const double w = k.u_P + x_a * c * k.pitch_rate;
     const double normal = -(0.5 * rho * a * c) * u * w;
     const double accel = k.u_P_dot + e * k.pitch_accel;
-    const double m_nc = -rho * kPi * b * b *
-                        (e * accel + 0.5 * b * u * k.pitch_rate + b * b / 8.0 * k.pitch_accel);
+    const double m_nc =
+        -rho * kPi * b * b * (e * accel + 0.5 * b * u * k.pitch_rate + b * b / 8.0 * k.pitch_accel);
     const SectionLoads<double> f = aero.Loads(k, {c, x_a}, rho);
     EXPECT_NEAR(f.f_zeta, normal - rho * kPi * b * b * accel, 1e-15) << x_a;
-    EXPECT_NEAR(f.f_eta, -(0.5 * rho * a * c) * w * w + 0.5 * rho * c * cd0 * u * u, 1e-15)
-        << x_a;
+    EXPECT_NEAR(f.f_eta, -(0.5 * rho * a * c) * w * w + 0.5 * rho * c * cd0 * u * u, 1e-15) << x_a;
     EXPECT_NEAR(f.m_xi, -(0.5 * rho * c * c * cm0) * u * u - d * normal + m_nc, 1e-16) << x_a;
   }
 }

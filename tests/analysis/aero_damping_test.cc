@@ -83,8 +83,8 @@ std::complex<double> Nearest(const Eigen::VectorXcd& ev, double freq) {
 }
 
 struct ModeIntegrals {
-  double x_w2 = 0, w2 = 0, w_wx = 0, m_w2 = 0;           // flap
-  double x_p2 = 0, p2 = 0, mk_p2 = 0;                    // torsion
+  double x_w2 = 0, w2 = 0, w_wx = 0, m_w2 = 0;  // flap
+  double x_p2 = 0, p2 = 0, mk_p2 = 0;           // torsion
 };
 
 // Integrals of the mode's fields with the mesh's quadrature (exact for these
@@ -189,8 +189,8 @@ TEST(AeroDampingTest, TorsionDampingScalesAsChordSquaredOverKmSquared) {
   EXPECT_NEAR(real_part(wide) / r0, 4.0 * (1 + apparent_share(base)) / (1 + apparent_share(wide)),
               1e-8);
   // km -> km/2: x4 (the mode shape is the same), likewise.
-  EXPECT_NEAR(real_part(light) / r0,
-              4.0 * (1 + apparent_share(base)) / (1 + apparent_share(light)), 1e-8);
+  EXPECT_NEAR(real_part(light) / r0, 4.0 * (1 + apparent_share(base)) / (1 + apparent_share(light)),
+              1e-8);
   // At the baseline chord the apparent inertia is under 1 % of m km^2, so the plain
   // c^2 / km^2 law holds there to 1 %; doubling the chord makes it 4.6 % (ratio 3.85).
   EXPECT_LT(apparent_share(base), 0.01);
@@ -217,8 +217,8 @@ TEST(AeroDampingTest, ReversedSectionsDampFlapping) {
     for (int g = 0; g < mesh.num_stations(); ++g) {
       const auto& st = mesh.stations()[g];
       const double u_t = st.x - mu;  // r + mu sin(psi)
-      const double term = st.weight * 0.5 * rho * c.rotor.lift_slope * mesh.chord() *
-                          std::abs(u_t) * w(g) * w(g);
+      const double term =
+          st.weight * 0.5 * rho * c.rotor.lift_slope * mesh.chord() * std::abs(u_t) * w(g) * w(g);
       circulatory += term;
       if (u_t < 0) reversed += term;
       apparent += st.weight * rho * kPi * b * b * e * w(g) * wx(g);

@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "analysis/case.h"
-#include "io/case_reader.h"
 #include "core/error.h"
+#include "io/case_reader.h"
 
 namespace rotoraero {
 namespace {

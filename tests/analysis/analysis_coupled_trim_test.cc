@@ -4,8 +4,8 @@
 // ctest-labels: slow
 #include <gtest/gtest.h>
 
-#include "core/constants.h"
 #include "analysis/analysis.h"
+#include "core/constants.h"
 #include "io/case_reader.h"
 
 namespace rotoraero {
@@ -19,8 +19,10 @@ TEST(CoupledTrimTest, StiffInplaneBladeMeetsTheTargetsWithItsOwnHubLoads) {
   ASSERT_TRUE(r.ok()) << r.failure;
   ASSERT_TRUE(r.hub_loads.available) << r.hub_loads.note;
   const PropulsiveTrimTarget target{0.3, c.rotor.thrust_coefficient, c.rotor.flat_plate_area};
-  const HubLoads h{.thrust = r.hub_loads.mean.CT, .h_force = r.hub_loads.mean.CH,
-                   .pitch_moment = r.hub_loads.mean.CMy, .roll_moment = r.hub_loads.mean.CMx};
+  const HubLoads h{.thrust = r.hub_loads.mean.CT,
+                   .h_force = r.hub_loads.mean.CH,
+                   .pitch_moment = r.hub_loads.mean.CMy,
+                   .roll_moment = r.hub_loads.mean.CMx};
   const TrimVector res = PropulsiveTrimResidual(target, r.trim.x(), h);
   EXPECT_LT(res.cwiseAbs().maxCoeff(), 1e-6 * c.rotor.thrust_coefficient) << res.transpose();
   // The rigid trim it started from leaves the elastic blade short of thrust; the coupled

@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "core/constants.h"
 #include "analysis/analysis.h"
+#include "core/constants.h"
 #include "core/error.h"
 #include "io/case_reader.h"
 #include "model/hub_loads.h"
@@ -31,7 +31,7 @@ TEST(HubLoadsTest, BladeSumKeepsMultiplesOfTheBladeNumber) {
     const double psi = 2 * kPi * k / m;
     s[k].force = {0.3 + std::cos(psi), 0.1 * std::sin(2 * psi), 2.0 + 0.5 * std::cos(4 * psi)};
     s[k].moment = {0.7 * std::sin(4 * psi + 0.3), -0.2, 0.0};
-    s[k].momentum = {0.0, 0.0, 0.25 * std::sin(4 * psi)};  // -dp/dpsi = -cos(4 psi)
+    s[k].momentum = {0.0, 0.0, 0.25 * std::sin(4 * psi)};   // -dp/dpsi = -cos(4 psi)
     s[k].angular_momentum = {std::cos(3 * psi), 0.0, 0.0};  // 3/rev: filtered out
   }
   const RotorHubLoads h = RotorLoadsFromSamples(s, nb, 2.0, 3.0);
@@ -131,8 +131,8 @@ TEST(HubLoadsTest, RigidFlapLoadsAreTheRigidTrimClosedForms) {
     b1s += 2.0 / m * r.response.q(psi)(0) * std::sin(psi);
   }
   const double p2 = c.model.flap_frequency * c.model.flap_frequency;
-  const double k = -c.rotor.solidity * c.rotor.lift_slope * (p2 - 1.0) /
-                   (2.0 * c.model.lock_number);
+  const double k =
+      -c.rotor.solidity * c.rotor.lift_slope * (p2 - 1.0) / (2.0 * c.model.lock_number);
   EXPECT_NEAR(r.hub_loads.mean.CMy, k * b1c, 1e-10);
   EXPECT_NEAR(r.hub_loads.mean.CMx, k * b1s, 1e-10);
 }
@@ -146,8 +146,10 @@ namespace {
 // R1-R5 of the propulsive trim (A18) with the analysed blade's own mean hub loads.
 double CoupledResidual(const Case& c, const AnalysisResult& r) {
   const PropulsiveTrimTarget target{r.mu, c.rotor.thrust_coefficient, c.rotor.flat_plate_area};
-  const HubLoads h{.thrust = r.hub_loads.mean.CT, .h_force = r.hub_loads.mean.CH,
-                   .pitch_moment = r.hub_loads.mean.CMy, .roll_moment = r.hub_loads.mean.CMx};
+  const HubLoads h{.thrust = r.hub_loads.mean.CT,
+                   .h_force = r.hub_loads.mean.CH,
+                   .pitch_moment = r.hub_loads.mean.CMy,
+                   .roll_moment = r.hub_loads.mean.CMx};
   return PropulsiveTrimResidual(target, r.trim.x(), h).cwiseAbs().maxCoeff();
 }
 
@@ -157,8 +159,8 @@ double CoupledResidual(const Case& c, const AnalysisResult& r) {
 // Any number of blades the case accepts gets its N_b/rev harmonic resolved (at least
 // 4 N_b samples), so the hub loads never reach the sampling assertion.
 TEST(HubLoadsTest, ManyBladesAreSampledEnough) {
-  const Case c = LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/rigid-flap.toml",
-                          {"rotor.blades=64"});
+  const Case c =
+      LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/rigid-flap.toml", {"rotor.blades=64"});
   const AnalysisResult r = AnalyzeRigidFlap(c, 0.3);
   ASSERT_TRUE(r.ok()) << r.failure;
   ASSERT_TRUE(r.hub_loads.available) << r.hub_loads.note;
@@ -167,8 +169,8 @@ TEST(HubLoadsTest, ManyBladesAreSampledEnough) {
 }
 
 TEST(CoupledTrimTest, RigidFlapMeetsTheTargetsWithItsOwnLoads) {
-  const Case c = LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/rigid-flap.toml",
-                          {"trim.type=coupled"});
+  const Case c =
+      LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/rigid-flap.toml", {"trim.type=coupled"});
   const double mu = 0.3;
   const AnalysisResult r = AnalyzeRigidFlap(c, mu);
   ASSERT_TRUE(r.ok()) << r.failure;

@@ -6,9 +6,9 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "analysis/analysis.h"
 #include "core/constants.h"
 #include "core/error.h"
-#include "analysis/analysis.h"
 #include "io/case_reader.h"
 
 namespace rotoraero {
@@ -67,7 +67,8 @@ TEST(AnalysisTest, BaselinesConvergeQuadratically) {
       const int k = static_cast<int>(h.size()) - 1;
       EXPECT_LT(h[k].response_change, 1e-5);
       // the step before last was small, the last one much smaller
-      EXPECT_LT(h[k].response_change, 10 * h[k - 1].response_change * h[k - 1].response_change + 1e-9);
+      EXPECT_LT(h[k].response_change,
+                10 * h[k - 1].response_change * h[k - 1].response_change + 1e-9);
       EXPECT_EQ(r.tip.psi_deg.size(), 73u);
       for (const auto& m : r.modes) EXPECT_FALSE(m.label.empty());
     }

@@ -8,9 +8,9 @@
 #include <complex>
 
 #include "aero/inflow.h"
+#include "analysis/analysis.h"
 #include "core/constants.h"
 #include "core/error.h"
-#include "analysis/analysis.h"
 #include "io/case_reader.h"
 
 namespace rotoraero {
@@ -81,8 +81,8 @@ TEST(TrimTypesTest, RigidFlapAtMuThreeMatchesAnIndependentMonodromy) {
     // beta'' + (g/8)(1 + 4/3 mu s) beta' + [p^2 + (g/8)(4/3 mu c + mu^2 sin 2psi)] beta = 0
     auto f = [&](double psi, const Eigen::Vector2d& y) {
       const double damp = gamma / 8 * (1 + 4.0 / 3 * mu * std::sin(psi));
-      const double stiff = p * p + gamma / 8 * (4.0 / 3 * mu * std::cos(psi) +
-                                                mu * mu * std::sin(2 * psi));
+      const double stiff =
+          p * p + gamma / 8 * (4.0 / 3 * mu * std::cos(psi) + mu * mu * std::sin(2 * psi));
       return Eigen::Vector2d(y(1), -damp * y(1) - stiff * y(0));
     };
     Eigen::Matrix2d phi;
@@ -100,7 +100,8 @@ TEST(TrimTypesTest, RigidFlapAtMuThreeMatchesAnIndependentMonodromy) {
     }
     Eigen::EigenSolver<Eigen::Matrix2d> es(phi);
     std::vector<double> expected;
-    for (int i = 0; i < 2; ++i) expected.push_back(std::log(std::abs(es.eigenvalues()(i))) / (2 * kPi));
+    for (int i = 0; i < 2; ++i)
+      expected.push_back(std::log(std::abs(es.eigenvalues()(i))) / (2 * kPi));
     std::sort(expected.begin(), expected.end());
     std::vector<double> got;
     for (const auto& e : r.response.exponents()) got.push_back(e.zeta);
@@ -131,8 +132,8 @@ TEST(TrimTypesTest, FixedControlsInflowFromMomentumTheory) {
 // Wind-tunnel trim of the rigid flapping blade: target thrust, no first-harmonic
 // flapping, the given shaft angle.
 TEST(TrimTypesTest, WindTunnelTrimOfTheRigidBlade) {
-  const Case c = LoadCase(CasePath("rigid-flap"),
-                          {"trim.type=wind-tunnel", "controls.shaft_deg=-3"});
+  const Case c =
+      LoadCase(CasePath("rigid-flap"), {"trim.type=wind-tunnel", "controls.shaft_deg=-3"});
   const double mu = 0.35;
   const AnalysisResult r = AnalyzeRigidFlap(c, mu);
   ASSERT_TRUE(r.ok()) << r.failure;
@@ -158,24 +159,26 @@ void ExpectKeyError(const std::string& name, const std::vector<std::string>& set
 }
 
 TEST(TrimTypesTest, ControlsAreCheckedAgainstTheTrimType) {
-  ExpectKeyError("rigid-flap", {"trim.type=fixed", "controls.theta1c_deg=0",
-                                "controls.theta1s_deg=0", "controls.lambda=0.02"},
+  ExpectKeyError("rigid-flap",
+                 {"trim.type=fixed", "controls.theta1c_deg=0", "controls.theta1s_deg=0",
+                  "controls.lambda=0.02"},
                  "controls.theta0_deg");
-  ExpectKeyError("rigid-flap", {"trim.type=fixed", "controls.theta0_deg=5",
-                                "controls.theta1c_deg=0", "controls.theta1s_deg=0"},
+  ExpectKeyError("rigid-flap",
+                 {"trim.type=fixed", "controls.theta0_deg=5", "controls.theta1c_deg=0",
+                  "controls.theta1s_deg=0"},
                  "controls.lambda");
   ExpectKeyError("stiff-inplane", {"controls.shaft_deg=-3"}, "controls.shaft_deg");
   ExpectKeyError("stiff-inplane", {"trim.type=coupled", "controls.shaft_deg=-3"},
                  "controls.shaft_deg");
   ExpectKeyError("stiff-inplane", {"trim.type=wind-tunnel"}, "controls.shaft_deg");
   ExpectKeyError("stiff-inplane", {"flight.mu=2"}, "flight.mu");
-  ExpectKeyError("rigid-flap", {"trim.type=fixed", "controls.theta0_deg=5",
-                                "controls.theta1c_deg=0", "controls.theta1s_deg=0",
-                                "controls.lambda=0", "flight.mu=3.5"},
+  ExpectKeyError("rigid-flap",
+                 {"trim.type=fixed", "controls.theta0_deg=5", "controls.theta1c_deg=0",
+                  "controls.theta1s_deg=0", "controls.lambda=0", "flight.mu=3.5"},
                  "flight.mu");
-  ExpectKeyError("rigid-flap", {"trim.type=fixed", "controls.theta0_deg=50",
-                                "controls.theta1c_deg=0", "controls.theta1s_deg=0",
-                                "controls.lambda=0"},
+  ExpectKeyError("rigid-flap",
+                 {"trim.type=fixed", "controls.theta0_deg=50", "controls.theta1c_deg=0",
+                  "controls.theta1s_deg=0", "controls.lambda=0"},
                  "controls.theta0_deg");
   // Accepted: mu = 3 at fixed controls; controls as initial guesses of the propulsive trim.
   EXPECT_NO_THROW(LoadCase(CasePath("rigid-flap"),

@@ -100,7 +100,8 @@ TEST(BladeOperatorTest, TrapezeStiffnessIsTensionTimesKaSquared) {
   with.blade.GJ = s.targets.blade.GJ;
   with.blade.targets.torsion1.reset();
   Structure sw = BuildStructure(with);
-  LinearOperators a = AssembleLinearOperators(s.mesh, 0.0), b = AssembleLinearOperators(sw.mesh, 0.0);
+  LinearOperators a = AssembleLinearOperators(s.mesh, 0.0),
+                  b = AssembleLinearOperators(sw.mesh, 0.0);
   Eigen::VectorXd phi = Eigen::VectorXd::Zero(s.mesh.num_dofs());
   for (int d = 0; d < s.mesh.num_dofs(); ++d)
     if (s.mesh.dof_type(d) == DofType::kTorsion) phi(d) = 0.3 + 0.01 * d;
@@ -132,8 +133,7 @@ TEST(BladeOperatorTest, CaseKeyKaRaisesTorsionByTheTrapezeRayleighQuotient) {
   Structure sw = BuildStructure(with);
   ModeSet b = ComputeModes(sw.mesh, {.uncoupled = true});
   const Mode t0 = ModesOfType(a, "torsion", 1)[0], t1 = ModesOfType(b, "torsion", 1)[0];
-  const double rayleigh =
-      t0.shape.dot((b.operators.stiffness - a.operators.stiffness) * t0.shape);
+  const double rayleigh = t0.shape.dot((b.operators.stiffness - a.operators.stiffness) * t0.shape);
   ASSERT_GT(rayleigh, 0.0);
   const double shift = t1.omega_sq - t0.omega_sq;
   // The rest is second order in the change of shape (measured 2.6e-3 of the quotient).
@@ -165,8 +165,7 @@ TEST(BladeOperatorTest, StaticTangentStiffnessIsSymmetric) {
 // Forward differences (Celi & Friedmann Eqs. 20-21) agree with automatic
 // differentiation to their truncation error O(h), in forward flight with air.
 TEST(BladeOperatorTest, FiniteDifferencesAgreeWithAutomaticDifferentiation) {
-  OperatingPoint op{.theta0 = 0.15, .theta1c = 0.02, .theta1s = -0.06, .mu = 0.35,
-                    .lambda = 0.03};
+  OperatingPoint op{.theta0 = 0.15, .theta1c = 0.02, .theta1s = -0.06, .mu = 0.35, .lambda = 0.03};
   Fixture f = Make(5.5, op);
   const int n = f.sys->num_coordinates();
   Eigen::VectorXd y = Random(n, 0.03, 5), yd = Random(n, 0.03, 6), ydd = Random(n, 0.03, 7);
@@ -193,8 +192,7 @@ TEST(BladeOperatorTest, FiniteDifferencesAgreeWithAutomaticDifferentiation) {
 // Modal and nodal coordinates give the same generalized loads for the same field:
 // R_modal(a) = Phi^T R_nodal(Phi a).
 TEST(BladeOperatorTest, ModalAndNodalCoordinatesAgree) {
-  OperatingPoint op{.theta0 = 0.14, .theta1c = 0.01, .theta1s = -0.05, .mu = 0.3,
-                    .lambda = 0.02};
+  OperatingPoint op{.theta0 = 0.14, .theta1c = 0.01, .theta1s = -0.05, .mu = 0.3, .lambda = 0.02};
   Fixture nodal = Make(5.5, op);
   Case c = nodal.c;
   c.solution.coordinates = Coordinates::kModal;

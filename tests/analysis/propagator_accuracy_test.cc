@@ -47,8 +47,8 @@ INSTANTIATE_TEST_SUITE_P(Baselines, PropagatorAccuracyTest,
                                            Point{"stiff-inplane", 0.5}, Point{"soft-inplane", 0.0},
                                            Point{"soft-inplane", 0.3}, Point{"soft-inplane", 0.5}),
                          [](const auto& p) {
-                           return std::string(p.param.blade[1] == 't' ? "Stiff" : "Soft") +
-                                  "Mu" + std::to_string(static_cast<int>(p.param.mu * 10));
+                           return std::string(p.param.blade[1] == 't' ? "Stiff" : "Soft") + "Mu" +
+                                  std::to_string(static_cast<int>(p.param.mu * 10));
                          });
 
 }  // namespace

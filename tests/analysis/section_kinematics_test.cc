@@ -43,9 +43,7 @@ TEST(SectionKinematicsTest, TwistCurvatureIsThatOfTheSectionFrame) {
   const double h = 1e-5;
   double worst = 0.0, worst_hd = 0.0;
   for (double x : {0.1, 0.35, 0.6, 0.8, 0.97}) {
-    auto frame = [&](double s) {
-      return SectionRotation(f.v1(s), f.w1(s), f.twist(s) + f.phi(s));
-    };
+    auto frame = [&](double s) { return SectionRotation(f.v1(s), f.w1(s), f.twist(s) + f.phi(s)); };
     const Eigen::Matrix3d r = frame(x);
     const Eigen::Vector3d deta = (frame(x + h).col(1) - frame(x - h).col(1)) / (2 * h);
     const double kx_frame = deta.dot(r.col(2)) - (-0.14);
@@ -73,15 +71,15 @@ TEST(SectionKinematicsTest, ElasticCoefficientsAreTheEnergyGradient) {
   std::vector<std::array<Jet<double>, kNumFields>> fields(ns);
   for (int g = 0; g < ns; ++g) {
     const double x = s.mesh.stations()[g].x;
-    const double vals[kNumFields] = {0.01 * x, sf.v1(x), sf.v2(x), 0.02 * x,
+    const double vals[kNumFields] = {0.01 * x, sf.v1(x), sf.v2(x),  0.02 * x,
                                      sf.w1(x), sf.w2(x), sf.phi(x), sf.phi1(x)};
     for (int k = 0; k < kNumFields; ++k) fields[g][k].v = vals[k];
   }
   std::vector<std::array<double, kNumFields>> coeffs;
-  op.Coefficients(psi, point, fields, &coeffs, {.inertia = false, .elastic = true,
-                                                 .aerodynamic = false});
-  const double pitch0 = point.theta0 + point.theta1c * std::cos(psi) +
-                        point.theta1s * std::sin(psi);
+  op.Coefficients(psi, point, fields, &coeffs,
+                  {.inertia = false, .elastic = true, .aerodynamic = false});
+  const double pitch0 =
+      point.theta0 + point.theta1c * std::cos(psi) + point.theta1s * std::sin(psi);
   double worst = 0.0, scale = 0.0;
   for (int g = 0; g < ns; ++g) {
     const auto& st = s.mesh.stations()[g];
@@ -119,8 +117,8 @@ TEST(SectionKinematicsTest, PitchRateIsTheSectionSpinInInertialSpace) {
   c.blade.twist_deg = Distribution({0.0, 1.0}, {0.0, -8.0});
   Structure s = BuildStructure(c);
   BladeOperator op(s.mesh, nullptr, 0.0);
-  const OperatingPoint point{.theta0 = 0.12, .theta1c = 0.03, .theta1s = -0.05, .mu = 0.3,
-                             .lambda = 0.02};
+  const OperatingPoint point{
+      .theta0 = 0.12, .theta1c = 0.03, .theta1s = -0.05, .mu = 0.3, .lambda = 0.02};
   const double beta = 3.0 * kDegToRad;
   const int g = s.mesh.num_stations() - 3;
   const double twist = s.mesh.stations()[g].twist;
@@ -161,8 +159,8 @@ TEST(SectionKinematicsTest, PitchRateIsTheSectionSpinInInertialSpace) {
   // A coned, flapped section with v' = 0 and steady pitch spins at sin(beta_p + w').
   std::array<Jet<double>, kNumFields> f{};
   f[kW1].v = 0.07;
-  const SectionKinematics<double> k = op.AeroKinematics(0.0, OperatingPoint{.theta0 = 0.1}, g,
-                                                        f, Jet<double>{});
+  const SectionKinematics<double> k =
+      op.AeroKinematics(0.0, OperatingPoint{.theta0 = 0.1}, g, f, Jet<double>{});
   EXPECT_NEAR(k.pitch_rate, std::sin(beta + 0.07), 1e-15);
   EXPECT_NEAR(k.pitch_accel, 0.0, 1e-15);
 }

@@ -28,7 +28,8 @@ void ExpectSatisfiesPropulsiveTrim(const RigidBladeRotor& rotor, double mu, cons
   EXPECT_NEAR(hub.thrust, rotor.thrust_coefficient, 1e-10) << mu;
   const double drag = 0.5 * rotor.flat_plate_area * mu * mu / std::pow(std::cos(t.alpha_R), 2);
   EXPECT_NEAR(hub.thrust * std::sin(t.alpha_R) + hub.h_force * std::cos(t.alpha_R) + drag, 0.0,
-              1e-10) << mu;
+              1e-10)
+      << mu;
   EXPECT_NEAR(hub.pitch_moment, 0.0, 1e-10) << mu;
   EXPECT_NEAR(hub.roll_moment, 0.0, 1e-10) << mu;
   EXPECT_NEAR(f.beta1c, 0.0, 1e-8) << mu;
@@ -195,8 +196,8 @@ TEST(RigidBladeTrimTest, ClosedFormMatchesIntegratedSectionLoads) {
     ch += fh / n_psi;
     // Residual of beta'' + p^2 beta = gamma M + (p^2 - 1) beta_p, harmonics.
     const double beta_ddot = -t.beta1c * c - t.beta1s * s;
-    const double e = beta_ddot + p2 * beta - rotor.lock_number * moment -
-                     (p2 - 1.0) * rotor.precone;
+    const double e =
+        beta_ddot + p2 * beta - rotor.lock_number * moment - (p2 - 1.0) * rotor.precone;
     m0 += e / n_psi;
     m1c += 2.0 * e * c / n_psi;
     m1s += 2.0 * e * s / n_psi;
@@ -259,7 +260,9 @@ TEST(RigidBladeTrimTest, AutomaticJacobianMatchesCentralDifferences) {
       const TrimMatrix exact = RigidBladeTrimEquations(rotor, mu).Jacobian(x);
       const TrimMatrix fd = FiniteDifferenceRigid(rotor, mu).Jacobian(x);
       EXPECT_LE((exact - fd).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + exact.cwiseAbs().maxCoeff()))
-          << mu << "\n" << exact << "\n\n" << fd;
+          << mu << "\n"
+          << exact << "\n\n"
+          << fd;
     }
   }
 }

@@ -1,15 +1,15 @@
 // The command-line program as a user runs it: exit status, output formats, errors.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <array>
-#include <cstdio>
-#include <memory>
-#include <nlohmann/json.hpp>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
@@ -20,7 +20,8 @@ struct CliRun {
 
 // Runs the rotoraero binary with `args` (stdout captured, stderr merged if asked).
 CliRun Rotoraero(const std::string& args, bool merge_stderr = false) {
-  std::string cmd = std::string(ROTORAERO_BINARY) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  std::string cmd =
+      std::string(ROTORAERO_BINARY) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
   std::string out;
   std::array<char, 4096> buf;
@@ -51,7 +52,8 @@ TEST(CliTest, ModesJsonGivesTheTargets) {
 }
 
 TEST(CliTest, ModesTableAndSet) {
-  CliRun r = Rotoraero("modes " + Case("soft-inplane.toml") + " --count 3 --set blade.targets.lag1=0.8");
+  CliRun r =
+      Rotoraero("modes " + Case("soft-inplane.toml") + " --count 3 --set blade.targets.lag1=0.8");
   ASSERT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("lag1"), std::string::npos);
   EXPECT_NE(r.out.find("0.80"), std::string::npos);
@@ -63,7 +65,8 @@ TEST(CliTest, BadInputExitsWithStatusTwoAndNamesTheKey) {
   EXPECT_NE(r.out.find("blade.x_I"), std::string::npos);
   CliRun missing = Rotoraero("modes /nonexistent.toml", true);
   EXPECT_EQ(missing.status, 2);
-  CliRun unknown = Rotoraero("modes " + Case("stiff-inplane.toml") + " --set blade.nonsense=1", true);
+  CliRun unknown =
+      Rotoraero("modes " + Case("stiff-inplane.toml") + " --set blade.nonsense=1", true);
   EXPECT_EQ(unknown.status, 2);
   EXPECT_NE(unknown.out.find("blade.nonsense"), std::string::npos);
   CliRun badopt = Rotoraero("modes " + Case("stiff-inplane.toml") + " --format xml", true);
@@ -127,8 +130,9 @@ namespace {
 TEST(CliSweepTest, WritesResultsAndSummary) {
   const std::string dir = testing::TempDir() + "/cli_sweep";
   std::system(("rm -rf " + dir).c_str());
-  CliRun r = Rotoraero("sweep " + Case("rigid-flap.toml") +
-                       " --mu 0:0.2:0.1 --vary model.lock_number=5,6 --jobs 2 --no-plots -o " + dir);
+  CliRun r =
+      Rotoraero("sweep " + Case("rigid-flap.toml") +
+                " --mu 0:0.2:0.1 --vary model.lock_number=5,6 --jobs 2 --no-plots -o " + dir);
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("6 points on 2 threads"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("flap1"), std::string::npos);

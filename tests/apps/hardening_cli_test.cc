@@ -6,13 +6,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
-#include <algorithm>
 
 namespace {
 
@@ -90,9 +90,8 @@ TEST(HardeningCliTest, ExtremeValuesAreInputErrorsNotCrashes) {
                    "'blade.nodes'");
   ExpectInputError(Rotoraero("modes " + beam + " --set blade.km2=1e-10"), "'blade.GJ'");
   ExpectInputError(Rotoraero("modes " + beam + " --set blade.EI_flap=1e12"), "'blade.EI_flap'");
-  ExpectInputError(
-      Rotoraero("modes " + Case("stiff-inplane.toml") + " --set blade.EI_flap=1e300"),
-      "'blade.EI_flap'");
+  ExpectInputError(Rotoraero("modes " + Case("stiff-inplane.toml") + " --set blade.EI_flap=1e300"),
+                   "'blade.EI_flap'");
 }
 
 TEST(HardeningCliTest, FloatingOptionsMustBeFinite) {
@@ -127,9 +126,9 @@ TEST(HardeningCliTest, CliParseErrorsHaveThePrefixAndNoDblMax) {
 
 TEST(HardeningCliTest, InvalidUtf8AndControlCharactersOfNames) {
   const std::string stiff = Case("stiff-inplane.toml");
-  ExpectInputError(Rotoraero("modes " + stiff + " --set " + Word("case.name=\"a\xff\"") +
-                             " --format json"),
-                   "UTF-8");
+  ExpectInputError(
+      Rotoraero("modes " + stiff + " --set " + Word("case.name=\"a\xff\"") + " --format json"),
+      "UTF-8");
   ExpectInputError(Rotoraero("modes " + stiff + " --set " + Word("case.name=\"a\x1b[31mred\"")),
                    "control characters");
   const fs::path odd = Scratch() / "bad\xff.toml";
@@ -206,7 +205,8 @@ TEST(HardeningCliTest, WriteErrorsOnStdoutFail) {
 }
 
 TEST(HardeningCliTest, TrimFailureIsRepeatedOnStderr) {
-  CliRun r = Rotoraero("trim " + Case("stiff-inplane.toml") + " --mu 0.3 --set trim.max_iterations=1");
+  CliRun r =
+      Rotoraero("trim " + Case("stiff-inplane.toml") + " --mu 0.3 --set trim.max_iterations=1");
   EXPECT_EQ(r.status, 1);
   EXPECT_THAT(r.out, HasSubstr("NOT A RESULT"));
   EXPECT_THAT(r.err, StartsWith("rotoraero: trim did not converge: "));
@@ -223,7 +223,8 @@ TEST(HardeningCliTest, AnalyzeWritesItsSetOfFilesWhole) {
 }
 
 TEST(HardeningCliTest, ALargeModelIsAnnouncedOnStderr) {
-  CliRun r = Rotoraero("modes " + Case("uniform-beam.toml") + " --count 1 --set '" + Nodes(201) + "'");
+  CliRun r =
+      Rotoraero("modes " + Case("uniform-beam.toml") + " --count 1 --set '" + Nodes(201) + "'");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr("warning: 201 elements, 1206 degrees of freedom: this may take"));
 }

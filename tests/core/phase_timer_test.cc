@@ -36,9 +36,9 @@ TEST(PhaseTimerTest, NestedPhasesAreChargedExclusively) {
   }
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   EXPECT_EQ(PhaseProfiler::Current(), nullptr);
-  EXPECT_GE(t[Phase::kSolver], 0.004);       // 3 + 1 ms, without the nested 2 ms
+  EXPECT_GE(t[Phase::kSolver], 0.004);  // 3 + 1 ms, without the nested 2 ms
   EXPECT_GE(t[Phase::kAerodynamic], 0.002);
-  EXPECT_LE(t.total(), wall);                 // nothing counted twice
+  EXPECT_LE(t.total(), wall);  // nothing counted twice
   EXPECT_EQ(t[Phase::kTrim], 0.0);
 }
 

@@ -31,8 +31,8 @@ TEST(FindRootTest, IllinoisFindsKnownRoots) {
 }
 
 TEST(FindRootTest, DecreasingFunctionAndResidualTolerance) {
-  const RootResult r = FindRoot([](double x) { return 1.0 - x * x * x; }, 0.0, 5.0,
-                                {.f_tolerance = 1e-14});
+  const RootResult r =
+      FindRoot([](double x) { return 1.0 - x * x * x; }, 0.0, 5.0, {.f_tolerance = 1e-14});
   EXPECT_EQ(r.status, RootStatus::kConverged);
   EXPECT_LE(std::abs(1.0 - r.x * r.x * r.x), 1e-14);
   EXPECT_NEAR(r.x, 1.0, 1e-14);
@@ -56,9 +56,9 @@ TEST(FindRootTest, NewtonStepsLeavingTheBracketBisect) {
   EXPECT_NEAR(r.x, 0.0, 1e-15);
   // A slope of the wrong sign (x^3 - x at 0.55, falling where the bracket rises) is not
   // followed either.
-  const RootResult s = FindRootNewton([](double x) { return x * x * x - x; },
-                                      [](double x) { return 3 * x * x - 1; }, 0.5, 2.0, 0.55,
-                                      {.x_tolerance = 1e-14});
+  const RootResult s =
+      FindRootNewton([](double x) { return x * x * x - x; }, [](double x) { return 3 * x * x - 1; },
+                     0.5, 2.0, 0.55, {.x_tolerance = 1e-14});
   EXPECT_TRUE(s.converged());
   EXPECT_NEAR(s.x, 1.0, 1e-14);
 }
@@ -67,9 +67,9 @@ TEST(FindRootTest, ReportsHowItEnded) {
   auto f = [](double x) { return x - 0.3; };
   EXPECT_EQ(FindRoot(f, 0.5, 1.0).status, RootStatus::kNoSignChange);
   EXPECT_TRUE(std::isnan(FindRoot(f, 0.5, 1.0).x));
-  EXPECT_EQ(FindRoot([](double) { return std::numeric_limits<double>::quiet_NaN(); }, 0.0, 1.0)
-                .status,
-            RootStatus::kNoSignChange);
+  EXPECT_EQ(
+      FindRoot([](double) { return std::numeric_limits<double>::quiet_NaN(); }, 0.0, 1.0).status,
+      RootStatus::kNoSignChange);
   // An end that is a root.
   const RootResult end = FindRoot(f, 0.3, 1.0);
   EXPECT_TRUE(end.converged());

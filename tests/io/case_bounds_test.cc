@@ -81,8 +81,8 @@ TEST(BoundsTest, AtMostAThousandElements) {
 }
 
 TEST(BoundsTest, ShippedCasesAndModerateValuesPass) {
-  for (const char* set : {"blade.mass=0.001", "blade.km2=1e-4", "blade.EI_flap=1e4",
-                          "blade.nodes=[0,0.01,0.5,1]"})
+  for (const char* set :
+       {"blade.mass=0.001", "blade.km2=1e-4", "blade.EI_flap=1e4", "blade.nodes=[0,0.01,0.5,1]"})
     EXPECT_NO_THROW(ParseCase(BeamText(), "cases/x.toml", {set})) << set;
   EXPECT_NO_THROW(ParseCase(StiffText(), "cases/x.toml"));
 }

@@ -433,7 +433,8 @@ TEST(CaseFileTest, TargetOnAZeroShapeScalesAUniformOne) {
 
 TEST(CaseFileTest, TargetMustBePositive) {
   InputError e = ParseError("[blade.targets]\nflap1 = 1.1\nlag1 = -0.7\ntorsion1 = 3\n");
-  EXPECT_STREQ(e.what(), "cases/x.toml:3: 'blade.targets.lag1': must be in (0, 100] per rev, got -0.7");
+  EXPECT_STREQ(e.what(),
+               "cases/x.toml:3: 'blade.targets.lag1': must be in (0, 100] per rev, got -0.7");
 }
 
 // Errors in the file.

@@ -158,9 +158,8 @@ TEST(CaseSchemaTest, DocKeyReferenceIsTheTable) {
     std::cout << "rewrote " << kDocPath << "\n";
     return;
   }
-  EXPECT_TRUE(doc == updated)
-      << "docs/case-file.md's key reference differs from the case schema "
-         "(src/io/case_schema.cc): run scripts/update-case-doc.sh";
+  EXPECT_TRUE(doc == updated) << "docs/case-file.md's key reference differs from the case schema "
+                                 "(src/io/case_schema.cc): run scripts/update-case-doc.sh";
 }
 
 TEST(CaseSchemaTest, DocExampleSetsEveryKeyButTheControls) {
@@ -180,11 +179,14 @@ std::string OverrideText(const CaseValue& v) {
   return std::visit(
       [](const auto& x) -> std::string {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, std::string>) return x;
-        else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, double>) return KeyNumber(x);
+        if constexpr (std::is_same_v<T, std::string>)
+          return x;
+        else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, double>)
+          return KeyNumber(x);
         else if constexpr (std::is_same_v<T, Distribution>)
           return "{x = " + KeyNumberList(x.x()) + ", value = " + KeyNumberList(x.f()) + "}";
-        else return KeyNumberList(x);
+        else
+          return KeyNumberList(x);
       },
       v);
 }

@@ -19,10 +19,10 @@ namespace rotoraero {
 namespace {
 
 namespace fs = std::filesystem;
-using testing_support::ReadFile;
-using testing_support::TempDir;
 using ::testing::HasSubstr;
 using ::testing::Not;
+using testing_support::ReadFile;
+using testing_support::TempDir;
 
 // Width and height from the IHDR chunk of a PNG file; {0, 0} if it is not a PNG.
 std::pair<uint32_t, uint32_t> PngSize(const fs::path& p) {

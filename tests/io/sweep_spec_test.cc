@@ -109,7 +109,9 @@ TEST(VaryOptionTest, KeyAndValues) {
 }
 
 TEST(VaryOptionTest, Errors) {
-  auto vary_error = [](const std::string& text) { return MessageOf<InputError>([&] { ParseVaryOption(text); }); };
+  auto vary_error = [](const std::string& text) {
+    return MessageOf<InputError>([&] { ParseVaryOption(text); });
+  };
   EXPECT_EQ(vary_error("blade.x_I"),
             "--vary 'blade.x_I': expected key=values, e.g. blade.x_I=-0.05,0,0.05");
   EXPECT_EQ(vary_error("x_I=0,1"),

@@ -24,10 +24,10 @@ namespace rotoraero {
 namespace {
 
 namespace fs = std::filesystem;
-using testing_support::ReadFile;
-using testing_support::TempDir;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
+using testing_support::ReadFile;
+using testing_support::TempDir;
 
 std::vector<std::string> DirectoryEntries(const fs::path& dir) {
   std::vector<std::string> names;

@@ -30,8 +30,11 @@ Blade MakeBlade(Coordinates coordinates, JacobianMethod jacobian) {
   blade.x_A = Distribution(-0.05);
   blade.twist_deg = Distribution({0.0, 1.0}, {0.0, -8.0});
   Blade b{BuildStructure(blade, 5), nullptr};
-  const OperatingPoint op{.theta0 = 8.0 * kDegToRad, .theta1c = 1.0 * kDegToRad,
-                          .theta1s = -3.0 * kDegToRad, .mu = 0.3, .lambda = 0.02};
+  const OperatingPoint op{.theta0 = 8.0 * kDegToRad,
+                          .theta1c = 1.0 * kDegToRad,
+                          .theta1s = -3.0 * kDegToRad,
+                          .mu = 0.3,
+                          .lambda = 0.02};
   BladeSystemOptions o;
   o.jacobian = jacobian;
   b.sys = MakeBladeSystem(b.s, RotorProperties{}, AeroOptions{},
@@ -49,8 +52,7 @@ TEST(ModelJacobianTest, ElasticBladeAutomaticDifferentiation) {
     // large accelerations, so its differences have the round-off eps |F| / h ~ 1e-6
     // (measured 1.1e-6; dF/dq, with entries as large as F / q, 5e-13).
     EXPECT_LT(r.dFdq_error, 1e-7) << r.dFdq_error;
-    EXPECT_LT(r.dFdqdot_error, coordinates == Coordinates::kModal ? 1e-7 : 1e-5)
-        << r.dFdqdot_error;
+    EXPECT_LT(r.dFdqdot_error, coordinates == Coordinates::kModal ? 1e-7 : 1e-5) << r.dFdqdot_error;
   }
 }
 
@@ -63,9 +65,13 @@ TEST(ModelJacobianTest, ElasticBladeForwardDifferences) {
 }
 
 TEST(ModelJacobianTest, RigidFlap) {
-  const RigidFlap blade({.lock_number = 8.0, .flap_frequency = 1.1, .mu = 0.35,
-                         .theta0 = 8.0 * kDegToRad, .theta1c = 1.5 * kDegToRad,
-                         .theta1s = -4.0 * kDegToRad, .twist = -8.0 * kDegToRad,
+  const RigidFlap blade({.lock_number = 8.0,
+                         .flap_frequency = 1.1,
+                         .mu = 0.35,
+                         .theta0 = 8.0 * kDegToRad,
+                         .theta1c = 1.5 * kDegToRad,
+                         .theta1s = -4.0 * kDegToRad,
+                         .twist = -8.0 * kDegToRad,
                          .inflow = 0.04});
   const JacobianCheckResult r = CheckJacobians(blade, JacobianCheckPoints(2, 8, 0.2));
   EXPECT_LT(r.max_relative_error, 1e-9);

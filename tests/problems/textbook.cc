@@ -19,9 +19,9 @@ void Resize(int n, Eigen::VectorXd* F, Eigen::MatrixXd* dFdq, Eigen::MatrixXd* d
 
 double MathieuSystem::Stiffness(double psi) const { return (a_ - 2.0 * q_ * std::cos(psi)) / 4.0; }
 
-void MathieuSystem::DoEvaluateJacobians(double psi, const Eigen::VectorXd& x, const Eigen::VectorXd& xdot,
-                             Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
-                             Eigen::MatrixXd* dFdqdot) const {
+void MathieuSystem::DoEvaluateJacobians(double psi, const Eigen::VectorXd& x,
+                                        const Eigen::VectorXd& xdot, Eigen::VectorXd* F,
+                                        Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot) const {
   Resize(2, F, dFdq, dFdqdot);
   const double k = Stiffness(psi);
   if (F) *F << x[1], -k * x[0];
@@ -36,8 +36,9 @@ ConstantCoefficientSystem::ConstantCoefficientSystem(Eigen::MatrixXd A, Eigen::V
 }
 
 void ConstantCoefficientSystem::DoEvaluateJacobians(double psi, const Eigen::VectorXd& q,
-                                         const Eigen::VectorXd& qdot, Eigen::VectorXd* F,
-                                         Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot) const {
+                                                    const Eigen::VectorXd& qdot, Eigen::VectorXd* F,
+                                                    Eigen::MatrixXd* dFdq,
+                                                    Eigen::MatrixXd* dFdqdot) const {
   Resize(size(), F, dFdq, dFdqdot);
   if (F) *F = A_ * q + c_;
   if (dFdq) *dFdq = A_;
@@ -72,8 +73,9 @@ Eigen::VectorXd ManufacturedDuffing::Exact(double psi) const {
 }
 
 void ManufacturedDuffing::DoEvaluateJacobians(double psi, const Eigen::VectorXd& q,
-                                   const Eigen::VectorXd& qdot, Eigen::VectorXd* F,
-                                   Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot) const {
+                                              const Eigen::VectorXd& qdot, Eigen::VectorXd* F,
+                                              Eigen::MatrixXd* dFdq,
+                                              Eigen::MatrixXd* dFdqdot) const {
   Resize(2, F, dFdq, dFdqdot);
   const double k = p_.k0 + p_.k1 * std::cos(2.0 * psi);
   const double x = q[0], v = q[1];
@@ -121,9 +123,10 @@ void CoupledOscillators::Matrix(double psi, Eigen::MatrixXd* B) const {
   B->bottomRightCorner(m_, m_) = -(C0_ + std::sin(psi) * C1_);
 }
 
-void CoupledOscillators::DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
-                                  Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
-                                  Eigen::MatrixXd* dFdqdot) const {
+void CoupledOscillators::DoEvaluateJacobians(double psi, const Eigen::VectorXd& q,
+                                             const Eigen::VectorXd& qdot, Eigen::VectorXd* F,
+                                             Eigen::MatrixXd* dFdq,
+                                             Eigen::MatrixXd* dFdqdot) const {
   Eigen::MatrixXd B;
   Matrix(psi, &B);
   Resize(size(), F, nullptr, dFdqdot);

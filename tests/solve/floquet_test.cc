@@ -6,8 +6,8 @@
 #include <complex>
 #include <functional>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "core/constants.h"
 #include "problems/textbook.h"
@@ -86,16 +86,17 @@ TEST_P(FloquetMethodsTest, LiouvilleDeterminant) {
   EXPECT_NEAR(std::log(std::abs(product)) / (2.0 * kPi), -trace_c0, 1e-7);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    All, FloquetMethodsTest,
-    ::testing::Values(Case{Integrator::kAdams, FloquetAlgorithm::kSinglePass},
-                      Case{Integrator::kAdams, FloquetAlgorithm::kNPass},
-                      Case{Integrator::kRk4, FloquetAlgorithm::kSinglePass},
-                      Case{Integrator::kRk4, FloquetAlgorithm::kNPass}),
-    [](const auto& p) {
-      return std::string(p.param.method == Integrator::kAdams ? "Adams" : "Rk4") +
-             (p.param.algorithm == FloquetAlgorithm::kSinglePass ? "SinglePass" : "NPass");
-    });
+INSTANTIATE_TEST_SUITE_P(All, FloquetMethodsTest,
+                         ::testing::Values(Case{Integrator::kAdams, FloquetAlgorithm::kSinglePass},
+                                           Case{Integrator::kAdams, FloquetAlgorithm::kNPass},
+                                           Case{Integrator::kRk4, FloquetAlgorithm::kSinglePass},
+                                           Case{Integrator::kRk4, FloquetAlgorithm::kNPass}),
+                         [](const auto& p) {
+                           return std::string(p.param.method == Integrator::kAdams ? "Adams"
+                                                                                   : "Rk4") +
+                                  (p.param.algorithm == FloquetAlgorithm::kSinglePass ? "SinglePass"
+                                                                                      : "NPass");
+                         });
 
 TEST(FloquetTest, SinglePassEqualsNPass) {
   const CoupledOscillators system(4, 0.1);

@@ -100,8 +100,9 @@ TEST_P(IntegratorTest, NonFiniteRightHandSideFails) {
       Integrate(rhs, 0.0, 2.0 * kPi, Eigen::VectorXd::Zero(1), {}, Options(GetParam(), 1e-6));
   EXPECT_FALSE(r.summary.converged());
   // RK4 stops at the first non-finite derivative; CVODE retries smaller steps, then fails.
-  EXPECT_EQ(r.summary.reason, GetParam() == Integrator::kRk4 ? TerminationReason::kNonFinite
-                                                             : TerminationReason::kIntegratorFailure)
+  EXPECT_EQ(r.summary.reason, GetParam() == Integrator::kRk4
+                                  ? TerminationReason::kNonFinite
+                                  : TerminationReason::kIntegratorFailure)
       << r.summary.BriefReport();
   EXPECT_FALSE(r.summary.message.empty());
   EXPECT_LE(r.summary.psi_reached, 2.0 + 1e-12);
@@ -175,8 +176,7 @@ TEST(OdeOptionsTest, ValidateNamesTheField) {
 TEST(OdeArgumentsTest, RejectsBadSpanAndOutputs) {
   long calls = 0;
   const OdeOptions o;
-  EXPECT_THROW(Integrate(Oscillator(&calls), 1.0, 1.0, Eigen::Vector2d(1, 0), {}, o),
-               UsageError);
+  EXPECT_THROW(Integrate(Oscillator(&calls), 1.0, 1.0, Eigen::Vector2d(1, 0), {}, o), UsageError);
   EXPECT_THROW(Integrate(Oscillator(&calls), 0.0, 1.0, Eigen::Vector2d(1, 0), {0.5, 0.2}, o),
                UsageError);
   EXPECT_THROW(Integrate(Oscillator(&calls), 0.0, 1.0, Eigen::Vector2d(1, 0), {2.0}, o),

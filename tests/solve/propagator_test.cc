@@ -33,8 +33,7 @@ TEST(PropagatorTest, ConstantCoefficientsAreTheExactExponential) {
   Eigen::MatrixXd A(2, 2);
   A << 0, 1, -w * w, -2 * z * w;
   for (int K : {1, 8, 64}) {
-    const FloquetResult r =
-        MagnusFloquet([&](double, Eigen::MatrixXd* B) { *B = A; }, 2, K);
+    const FloquetResult r = MagnusFloquet([&](double, Eigen::MatrixXd* B) { *B = A; }, 2, K);
     ASSERT_TRUE(r.converged()) << r.message;
     // Omega = h A exactly, so Phi = exp(h A)^K = exp(2 pi A) to round-off.
     EXPECT_LT((r.transition - DampedOscillatorTransition(w, z, 2.0 * kPi)).norm(), 1e-12) << K;
@@ -68,8 +67,7 @@ TEST(PropagatorTest, ConstantForcingGivesTheExactParticularSolution) {
 // Hill's equation with periodic damping: x'' + c(psi) x' + k(psi) x = 0.
 void Hill(double psi, Eigen::MatrixXd* B) {
   B->resize(2, 2);
-  *B << 0, 1, -(1.3 + 0.6 * std::cos(psi) + 0.2 * std::sin(2 * psi)),
-      -(0.1 + 0.08 * std::cos(psi));
+  *B << 0, 1, -(1.3 + 0.6 * std::cos(psi) + 0.2 * std::sin(2 * psi)), -(0.1 + 0.08 * std::cos(psi));
 }
 
 TEST(PropagatorTest, LiouvilleDeterminantAndFourthOrder) {
@@ -105,8 +103,8 @@ TEST(PropagatorTest, MathieuCharacteristicNumbers) {
   struct Point {
     double a, trace;
   };
-  for (const Point& p : {Point{-0.45513860, 2.0}, Point{-0.11024882, -2.0},
-                         Point{1.85910807, -2.0}, Point{3.91702477, 2.0}}) {
+  for (const Point& p : {Point{-0.45513860, 2.0}, Point{-0.11024882, -2.0}, Point{1.85910807, -2.0},
+                         Point{3.91702477, 2.0}}) {
     const MathieuSystem system(p.a, 1.0);
     const FloquetResult r = MagnusFloquet(
         [&](double psi, Eigen::MatrixXd* B) {

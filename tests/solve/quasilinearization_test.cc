@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include "core/constants.h"
 #include "core/error.h"
@@ -196,7 +196,6 @@ TEST(QuasilinearizationTest, SingularMonodromyIsReported) {
   EXPECT_NE(r.message.find("I - Phi(2 pi) is singular"), std::string::npos) << r.message;
   EXPECT_EQ(r.history.size(), 1u);
 }
-
 
 }  // namespace
 }  // namespace rotoraero

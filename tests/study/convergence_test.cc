@@ -67,12 +67,11 @@ TEST(BasisConvergenceTest, JudgesTheModesOfTheSmallestBasisAgainstTheLargest) {
   b.own = 0;
   // lag1 is unstable with 6 modes and settles from 7 on; top modes (flap4, torsion2) are
   // not judged however much they move.
-  b.sweep.points = {Point(0, {{"flap1", -0.30}, {"lag1", 0.0005}}),
-                    Point(1, {{"flap1", -0.3001}, {"lag1", -0.0160}, {"torsion2", -0.10}}),
-                    Point(2, {{"flap1", -0.3002}, {"lag1", -0.0158}, {"torsion2", -0.15},
-                              {"flap4", 0.2}}),
-                    Point(3, {{"flap1", -0.3002}, {"lag1", -0.0161}, {"torsion2", -0.16},
-                              {"flap4", -0.2}})};
+  b.sweep.points = {
+      Point(0, {{"flap1", -0.30}, {"lag1", 0.0005}}),
+      Point(1, {{"flap1", -0.3001}, {"lag1", -0.0160}, {"torsion2", -0.10}}),
+      Point(2, {{"flap1", -0.3002}, {"lag1", -0.0158}, {"torsion2", -0.15}, {"flap4", 0.2}}),
+      Point(3, {{"flap1", -0.3002}, {"lag1", -0.0161}, {"torsion2", -0.16}, {"flap4", -0.2}})};
   EvaluateBasisConvergence(&b);
   ASSERT_EQ(b.rows.size(), 5u);  // least damped, flap1, flap4, lag1, torsion2
   EXPECT_EQ(b.rows[0].label, "least damped");
@@ -156,7 +155,7 @@ TEST(AnalyzeConvergenceTest, BadInputIsExitTwo) {
   EXPECT_EQ(r.status, 2);
   EXPECT_THAT(r.err, HasSubstr("--output"));
   r = RunCli("analyze " + std::string(ROTORAERO_SOURCE_DIR) +
-                "/cases/rigid-flap.toml --convergence");
+             "/cases/rigid-flap.toml --convergence");
   EXPECT_EQ(r.status, 2);
 }
 

@@ -13,12 +13,12 @@
 #include <map>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "analysis/analysis.h"
 #include "core/constants.h"
 #include "io/analysis_report.h"
 #include "io/case_reader.h"
 #include "model/blade_system.h"
 #include "problems/textbook.h"
-#include "analysis/analysis.h"
 #include "solve/ode.h"
 #include "study/sweep.h"
 

@@ -26,9 +26,9 @@ const Figure& FigureNumber(int n) {
 
 // A family run over kOffsets x FigureMu() with the real parts zeta(x, mu, mode) of the
 // modes lag1, torsion1, flap1 and a tip torsion of peak-to-peak tip(x) degrees.
-Run Family(const std::string& key,
-           const std::function<double(double, double, const std::string&)>& zeta,
-           const std::function<double(double)>& tip = [](double) { return 1.0; }) {
+Run Family(
+    const std::string& key, const std::function<double(double, double, const std::string&)>& zeta,
+    const std::function<double(double)>& tip = [](double) { return 1.0; }) {
   Run r;
   r.id = "stiff-x_I";
   r.spec.mu = FigureMu();
@@ -62,8 +62,8 @@ TEST(PaperFindingsTest, EveryStatementOfAFigureIsTested) {
 }
 
 TEST(PaperFindingsTest, Figure4FollowsTheNumbers) {
-  // lag1 crosses zero between mu = 0.3 and 0.35 with no offset; the CG ahead (+0.05) damps it at every
-  // mu and keeps it negative; the CG behind (-0.05) damps lag1 and drives torsion1 unstable.
+  // lag1 crosses zero between mu = 0.3 and 0.35 with no offset; the CG ahead (+0.05) damps it at
+  // every mu and keeps it negative; the CG behind (-0.05) damps lag1 and drives torsion1 unstable.
   auto zeta = [](double x, double mu, const std::string& mode) {
     if (mode == "lag1") return mu - 0.33 - 0.1 * std::abs(x) / 0.05 * (x > 0 ? 5 : 1);
     if (mode == "torsion1") return x < 0 ? 0.01 : -0.2;
@@ -88,9 +88,9 @@ TEST(PaperFindingsTest, Figure4FollowsTheNumbers) {
   EXPECT_THAT(w[1].ours, HasSubstr("(no instability: no)"));
   EXPECT_THAT(w[1].ours, HasSubstr("at 9 of 11 advance ratios"));
   // No instability anywhere, far from neutral: the first statement is not reproduced.
-  const std::vector<Claim> n = FigureClaims(
-      Family("blade.x_I", [](double, double, const std::string&) { return -0.1; }),
-      FigureNumber(4));
+  const std::vector<Claim> n =
+      FigureClaims(Family("blade.x_I", [](double, double, const std::string&) { return -0.1; }),
+                   FigureNumber(4));
   EXPECT_EQ(n[0].verdict, "not reproduced");
   EXPECT_THAT(n[0].ours, HasSubstr("never ≥ 0"));
 }
@@ -151,8 +151,8 @@ TEST(PaperFindingsTest, Table1AgainstThePapersColumn) {
 }
 
 TEST(PaperFindingsTest, ConvergenceAgainstThePapersProcedures) {
-  ConvergenceStats s{.runs = 50, .converged = 50, .min_iterations = 4, .max_iterations = 7,
-                     .total = 250};
+  ConvergenceStats s{
+      .runs = 50, .converged = 50, .min_iterations = 4, .max_iterations = 7, .total = 250};
   Claim c = ConvergenceClaim(s);
   EXPECT_EQ(c.paper, kConvergenceStatement);
   EXPECT_EQ(c.ours, "50 of 50 converge, in 4-7 iterations.");

@@ -47,7 +47,8 @@ TEST(PaperItemsTest, CountsTheAnalysesEachItemNeeds) {
   EXPECT_EQ(PaperAnalysisCount({"fig8"}), 2 * 33 + 18);
   EXPECT_EQ(PaperAnalysisCount({"fig10", "fig11", "fig12"}), 2 * 33);
   EXPECT_EQ(PaperAnalysisCount({"fig3"}), 60);  // 2 blades x 6 e_R x 5 mu, paper's basis
-  EXPECT_EQ(PaperAnalysisCount({"fig4", "fig6"}), 2 * (11 + 22 + 22) + 18);  // one baseline per blade
+  EXPECT_EQ(PaperAnalysisCount({"fig4", "fig6"}),
+            2 * (11 + 22 + 22) + 18);                           // one baseline per blade
   EXPECT_EQ(PaperAnalysisCount({"fig2"}), 2 * (11 + 22 + 22));  // the paper's basis only
   EXPECT_EQ(PaperAnalysisCount(ParsePaperItems("")), 8 + 2 * 2 * (11 + 22 + 22) + 60 + 2 * 18);
 }
@@ -75,8 +76,8 @@ TEST(PaperVerdictTest, ThresholdsOfTheRules) {
 TEST(PaperVerdictTest, ToleranceStudy) {
   // Loosest first: evaluations fall as e_R is relaxed; the loosest converges mostly and
   // moves the real parts by less than 1e-3.
-  std::vector<ToleranceStat> good = {{1e-3, 200, 9, 10, 5e-4}, {1e-6, 800, 10, 10, 1e-7},
-                                     {1e-10, 3000, 10, 10, 0}};
+  std::vector<ToleranceStat> good = {
+      {1e-3, 200, 9, 10, 5e-4}, {1e-6, 800, 10, 10, 1e-7}, {1e-10, 3000, 10, 10, 0}};
   ToleranceVerdictResult v = ToleranceVerdict(good);
   EXPECT_TRUE(v.falls);
   EXPECT_TRUE(v.acceptable);
@@ -92,8 +93,10 @@ TEST(PaperVerdictTest, ToleranceStudy) {
   loose[0].max_dzeta = 2e-3;
   EXPECT_FALSE(ToleranceVerdict(loose).acceptable);
   // A rise within 5 % is noise; a fall to less than half is needed.
-  std::vector<ToleranceStat> flat = {{1e-3, 441, 0, 10, 0.1}, {1e-5, 765, 0, 10, 1e-3},
-                                     {1e-6, 759, 3, 10, 6e-5}, {1e-10, 2644, 10, 10, 0}};
+  std::vector<ToleranceStat> flat = {{1e-3, 441, 0, 10, 0.1},
+                                     {1e-5, 765, 0, 10, 1e-3},
+                                     {1e-6, 759, 3, 10, 6e-5},
+                                     {1e-10, 2644, 10, 10, 0}};
   EXPECT_TRUE(ToleranceVerdict(flat).falls);
   EXPECT_EQ(ToleranceVerdict(flat).verdict, "partly reproduced");
   flat[0].evaluations = 1400;
@@ -110,8 +113,12 @@ TEST(PaperVerdictTest, SurvivalAndFamilySums) {
   EXPECT_EQ(Survival("reproduced", "reproduced"), "survives");
   EXPECT_EQ(Survival("reproduced", "not reproduced"), "changes: reproduced -> not reproduced");
   EXPECT_EQ(Survival("reproduced", ""), "");
-  FamilySums f = SumByFamily({{"flap1", -0.3}, {"flap2", -0.2}, {"lag2", -0.01},
-                              {"torsion1", -0.2}, {"torsion2", -0.1}, {"?", -5.0},
+  FamilySums f = SumByFamily({{"flap1", -0.3},
+                              {"flap2", -0.2},
+                              {"lag2", -0.01},
+                              {"torsion1", -0.2},
+                              {"torsion2", -0.1},
+                              {"?", -5.0},
                               {"torsion3", std::nan("")}});
   EXPECT_DOUBLE_EQ(f.flap, -0.5);
   EXPECT_DOUBLE_EQ(f.lag, -0.01);

@@ -137,8 +137,8 @@ TEST(SweepTest, AnAnalysisThatThrowsFailsItsPointOnly) {
 TEST(SweepTest, AReusedDirectoryLosesTheOldPlots) {
   const TempDir tmp("rotoraero-stale");
   const std::filesystem::path& dir = tmp.path();
-  for (const char* f : {"real_flap9.png", "real_flap9.svg", "frequencies_7.gp",
-                        "tip_torsion.png", "notes.txt"})
+  for (const char* f :
+       {"real_flap9.png", "real_flap9.svg", "frequencies_7.gp", "tip_torsion.png", "notes.txt"})
     std::ofstream(dir / f) << "old";
   SweepSpec spec = ParseSweepSpec("0.1", {});
   SweepResult r = RunSweep(Loader("rigid-flap.toml"), spec);
@@ -228,8 +228,8 @@ TEST(SweepTest, ElasticBladeLabelsStayConsistentAlongMu) {
   std::vector<std::string> labels0;
   for (const auto& m : r.points[0].result.modes) labels0.push_back(m.label);
   std::sort(labels0.begin(), labels0.end());
-  EXPECT_EQ(labels0, (std::vector<std::string>{"flap1", "flap2", "flap3", "lag1", "lag2",
-                                               "torsion1"}));
+  EXPECT_EQ(labels0,
+            (std::vector<std::string>{"flap1", "flap2", "flap3", "lag1", "lag2", "torsion1"}));
   for (const SweepPointResult& p : r.points) {
     ASSERT_TRUE(p.result.ok()) << p.result.failure;
     // Every phase of Fig. 2 is timed, and the phases add up to no more than the point.

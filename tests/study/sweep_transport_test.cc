@@ -62,7 +62,8 @@ TEST(SweepTransport, SplitSweepThroughBytesEqualsRunSweep) {
   EXPECT_GE(s.direct.failed(), 1);  // a one-iteration trim fails
   EXPECT_EQ(s.split.failed(), s.direct.failed());
   EXPECT_EQ(Document(s.spec, s.split), Document(s.spec, s.direct));
-  EXPECT_EQ(SweepExponentTable(s.spec, s.split).ToString(), SweepExponentTable(s.spec, s.direct).ToString());
+  EXPECT_EQ(SweepExponentTable(s.spec, s.split).ToString(),
+            SweepExponentTable(s.spec, s.direct).ToString());
   EXPECT_EQ(SweepTipTable(s.spec, s.split).ToString(), SweepTipTable(s.spec, s.direct).ToString());
   for (size_t i = 0; i < s.direct.points.size(); ++i) {
     const AnalysisResult &a = s.split.points[i].result, &b = s.direct.points[i].result;
@@ -74,9 +75,10 @@ TEST(SweepTransport, SplitSweepThroughBytesEqualsRunSweep) {
     EXPECT_EQ(a.response.floquet.transition, b.response.floquet.transition);
     EXPECT_EQ(a.trim.residual_history, b.trim.residual_history);
     EXPECT_EQ(a.failure, b.failure);
-    for (const auto& [x, y] : {std::pair<const SolverSummary*, const SolverSummary*>{&a.trim, &b.trim},
-                               {&a.response, &b.response},
-                               {&a.response.floquet, &b.response.floquet}}) {
+    for (const auto& [x, y] :
+         {std::pair<const SolverSummary*, const SolverSummary*>{&a.trim, &b.trim},
+          {&a.response, &b.response},
+          {&a.response.floquet, &b.response.floquet}}) {
       EXPECT_EQ(x->termination, y->termination);
       EXPECT_EQ(x->reason, y->reason);
       EXPECT_EQ(x->message, y->message);

@@ -15,9 +15,9 @@
 #include <string>
 #include <system_error>
 
-#include <Eigen/Core>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <Eigen/Core>
 
 namespace rotoraero::testing_support {
 
@@ -93,9 +93,9 @@ template <class A, class B>
   Eigen::Index i = 0, j = 0;
   const double worst = (a - b).cwiseAbs().maxCoeff(&i, &j);
   if (!(worst <= tolerance))
-    return ::testing::AssertionFailure() << "largest difference " << worst << " at (" << i << ", "
-                                         << j << "): " << a(i, j) << " against " << b(i, j)
-                                         << ", tolerance " << tolerance;
+    return ::testing::AssertionFailure()
+           << "largest difference " << worst << " at (" << i << ", " << j << "): " << a(i, j)
+           << " against " << b(i, j) << ", tolerance " << tolerance;
   return ::testing::AssertionSuccess();
 }
 
@@ -118,6 +118,6 @@ std::string MessageOf(F&& f) {
 }  // namespace rotoraero::testing_support
 
 // EXPECT that `statement` throws `type` whose what() contains `text`.
-#define ROTORAERO_EXPECT_THROW_WITH(statement, type, text)                                \
-  EXPECT_THAT(::rotoraero::testing_support::MessageOf<type>([&] { statement; }),          \
+#define ROTORAERO_EXPECT_THROW_WITH(statement, type, text)                       \
+  EXPECT_THAT(::rotoraero::testing_support::MessageOf<type>([&] { statement; }), \
               ::testing::HasSubstr(text))

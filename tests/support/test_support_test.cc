@@ -21,8 +21,8 @@ TEST(TestSupportTest, TempDirIsFreshAndRemovedWithItsContents) {
     std::filesystem::create_directories(t / "a");
     std::ofstream(t / "a" / "f.txt") << "x\ny";
     EXPECT_EQ(ReadFile(t / "a" / "f.txt"), "x\ny");
-    std::filesystem::permissions(t / "a", std::filesystem::perms::owner_read |
-                                              std::filesystem::perms::owner_exec);
+    std::filesystem::permissions(
+        t / "a", std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
     TempDir other("rotoraero-support");
     EXPECT_NE(other.path(), where);
   }

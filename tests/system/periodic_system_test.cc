@@ -37,8 +37,7 @@ class ValueOnly : public PeriodicSystem {
                   Eigen::VectorXd* F) const override {
     F->resize(2);
     (*F)(0) = q(1);
-    (*F)(1) = -std::sin(q(0)) * (1.0 + 0.5 * std::cos(psi)) - kC * std::pow(q(1), 3) -
-              kA * qdot(1);
+    (*F)(1) = -std::sin(q(0)) * (1.0 + 0.5 * std::cos(psi)) - kC * std::pow(q(1), 3) - kA * qdot(1);
   }
 };
 
@@ -74,12 +73,12 @@ class WrongJacobian : public ManufacturedDuffing {
 TEST(PeriodicSystemTest, EvaluateChecksSizes) {
   const ValueOnly s;
   Eigen::VectorXd F;
-  EXPECT_THROW(s.Evaluate(0.0, Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(2), &F, nullptr,
-                          nullptr),
-               UsageError);
-  EXPECT_THROW(s.Evaluate(0.0, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(1), &F, nullptr,
-                          nullptr),
-               UsageError);
+  EXPECT_THROW(
+      s.Evaluate(0.0, Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(2), &F, nullptr, nullptr),
+      UsageError);
+  EXPECT_THROW(
+      s.Evaluate(0.0, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(1), &F, nullptr, nullptr),
+      UsageError);
   try {
     s.Evaluate(0.0, Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3), &F, nullptr, nullptr);
   } catch (const UsageError& e) {
@@ -87,9 +86,9 @@ TEST(PeriodicSystemTest, EvaluateChecksSizes) {
                  "PeriodicSystem::Evaluate: q and q' must have the system's size 2, got 3 and 3");
   }
   const WrongSize w;
-  EXPECT_THROW(w.Evaluate(0.0, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2), &F, nullptr,
-                          nullptr),
-               std::logic_error);
+  EXPECT_THROW(
+      w.Evaluate(0.0, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2), &F, nullptr, nullptr),
+      std::logic_error);
 }
 
 TEST(PeriodicSystemTest, ValueOnlyModelGetsCentralDifferenceJacobians) {
@@ -133,8 +132,7 @@ TEST(JacobianCheckTest, FindsAWrongEntry) {
   EXPECT_GT(r.dFdq_error, 1e3 * base);
   EXPECT_LT(r.dFdqdot_error, 1e-8);
   EXPECT_EQ(r.max_relative_error, r.dFdq_error);
-  EXPECT_THROW(CheckJacobians(ManufacturedDuffing(), JacobianCheckPoints(3, 1, 1.0)),
-               UsageError);
+  EXPECT_THROW(CheckJacobians(ManufacturedDuffing(), JacobianCheckPoints(3, 1, 1.0)), UsageError);
 }
 
 }  // namespace

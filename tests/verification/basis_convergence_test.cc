@@ -25,8 +25,7 @@ double Zeta(const AnalysisResult& r, const std::string& label) {
 }
 
 AnalysisResult AnalyzeStiff(const std::vector<std::string>& sets, double mu = 0.5) {
-  const Case c =
-      LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml", sets);
+  const Case c = LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml", sets);
   return Analyze(c, BuildStructure(c), mu);
 }
 

@@ -124,8 +124,8 @@ struct Rule {
 // rows with equal keys, by rank of the first rule's column, descending). With
 // `base_subset`, the run may have rows the baseline does not keep.
 void Compare(const std::string& file, const Csv& base, const Csv& run,
-             const std::vector<std::string>& key, const std::vector<Rule>& rules,
-             bool base_subset, Diffs* d) {
+             const std::vector<std::string>& key, const std::vector<Rule>& rules, bool base_subset,
+             Diffs* d) {
   for (const auto& k : key)
     if (base.Column(k) < 0 || run.Column(k) < 0) {
       d->Add(fmt::format("{}: key column '{}' missing", file, k));
@@ -166,7 +166,8 @@ void Compare(const std::string& file, const Csv& base, const Csv& run,
         const std::string& x = (*brows[i])[base.Column(rule.column)];
         const std::string& y = (*it->second[i])[run.Column(rule.column)];
         if (rule.tolerance < 0) {
-          if (x != y) d->Add(fmt::format("{}: {}{}: baseline '{}', now '{}'", file, k, rule.column, x, y));
+          if (x != y)
+            d->Add(fmt::format("{}: {}{}: baseline '{}', now '{}'", file, k, rule.column, x, y));
           continue;
         }
         const double a = Num(x), c = Num(y);
@@ -233,11 +234,15 @@ TEST(PaperBaselineTest, EndResultsMatchTheStoredBaselines) {
   }
   // Figs. 4 and 8 under the rigid and the coupled trim: the exponent of either trim, and
   // which coupled points have no trim solution, exactly.
-  for (const auto& [file, key] : {std::pair<std::string, std::string>{"fig04-coupled.csv", "blade.x_I"},
-                                  {"fig08-coupled.csv", "blade.x_I"}}) {
+  for (const auto& [file, key] :
+       {std::pair<std::string, std::string>{"fig04-coupled.csv", "blade.x_I"},
+        {"fig08-coupled.csv", "blade.x_I"}}) {
     auto [b, r] = both(file);
     Compare(file, b, r, {"mu", key, "mode"},
-            {{"rigid", 1e-5}, {"coupled", 1e-5}, {"coupled_ok", -1}, {"rigid_theta0_deg", 1e-7},
+            {{"rigid", 1e-5},
+             {"coupled", 1e-5},
+             {"coupled_ok", -1},
+             {"rigid_theta0_deg", 1e-7},
              {"coupled_theta0_deg", 1e-7}},
             false, &d);
     if (b.rows.empty()) d.Add(file + ": the baseline has no rows");
@@ -245,19 +250,27 @@ TEST(PaperBaselineTest, EndResultsMatchTheStoredBaselines) {
   for (const char* family : kFamilies)
     for (const std::string suffix : {"", "_converged"}) {
       const std::string stem = family + suffix;
-      const std::string key = std::string("blade.") + (std::string(family).find("x_I") !=
-                                                               std::string::npos
-                                                           ? "x_I"
-                                                           : "x_A");
+      const std::string key =
+          std::string("blade.") +
+          (std::string(family).find("x_I") != std::string::npos ? "x_I" : "x_A");
       auto [b, r] = both(stem + ".csv");
       Compare(stem + ".csv", b, r, {"point", key, "mu", "mode"},
-              {{"real", 1e-5}, {"imag", 1e-5}, {"participation", 1e-4}, {"primary", -1},
-               {"ambiguous", -1}, {"converged", -1}},
+              {{"real", 1e-5},
+               {"imag", 1e-5},
+               {"participation", 1e-4},
+               {"primary", -1},
+               {"ambiguous", -1},
+               {"converged", -1}},
               false, &d);
       auto [bp, rp] = both(stem + "_points.csv");
       Compare(stem + "_points.csv", bp, rp, {"point", key, "mu"},
-              {{"theta0_deg", 1e-7}, {"theta1c_deg", 1e-7}, {"theta1s_deg", 1e-7},
-               {"alpha_deg", 1e-7}, {"lambda", 1e-7}, {"iterations", 1}, {"ok", -1}},
+              {{"theta0_deg", 1e-7},
+               {"theta1c_deg", 1e-7},
+               {"theta1s_deg", 1e-7},
+               {"alpha_deg", 1e-7},
+               {"lambda", 1e-7},
+               {"iterations", 1},
+               {"ok", -1}},
               false, &d);
       // The baseline keeps the tip response at the figures' advance ratio only.
       auto [bt, rt] = both(stem + "_tip.csv");
