@@ -76,6 +76,11 @@ TEST(CaseSchemaTest, EachKeySetsItsOwnMember) {
   const Case defaults;
   for (const CaseKey& k : CaseKeys()) {
     SCOPED_TRACE(k.key);
+    if (k.member.type == KeyType::kEnum && k.member.choices.size() == 1) {
+      // One choice (aero.model today): nothing else to set; it must be the default.
+      EXPECT_TRUE(Same(k.member.get(defaults), CaseValue(k.member.choices.front())));
+      continue;
+    }
     Case c;
     const CaseValue v = OtherValue(k);
     ASSERT_FALSE(Same(k.member.get(c), v));
@@ -95,9 +100,9 @@ TEST(CaseSchemaTest, KeysAreUniqueAndSectionsFollowTheStructs) {
     EXPECT_FALSE(k.doc.empty()) << k.key;
     keys.push_back(k.key);
   }
-  EXPECT_EQ(keys.size(), 54u);
+  EXPECT_EQ(keys.size(), 55u);
   EXPECT_THAT(CaseSections(), ElementsAre("case", "model", "blade", "blade.targets", "rotor",
-                                          "flight", "solution", "trim", "controls"));
+                                          "flight", "aero", "solution", "trim", "controls"));
   EXPECT_EQ(FindCaseKey("blade"), nullptr);
   EXPECT_TRUE(IsCaseSection("blade.targets"));
 }
