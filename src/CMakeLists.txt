@@ -33,7 +33,7 @@ target_link_libraries(rotoraero_analysis PUBLIC rotoraero::model rotoraero::solv
                                                 rotoraero::aero rotoraero::blade
                                                 rotoraero::system rotoraero::core)
 target_link_libraries(rotoraero_io PUBLIC rotoraero::analysis nlohmann_json::nlohmann_json
-                                   PRIVATE tomlplusplus::tomlplusplus)
+                                          tomlplusplus::tomlplusplus)
 target_link_libraries(rotoraero_study PUBLIC rotoraero::io Threads::Threads)
 
 # The paper's baseline case files, compiled into `rotoraero paper` so it runs from any

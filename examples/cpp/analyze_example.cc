@@ -68,9 +68,14 @@ int main(int argc, char** argv) {
     if (const ra::IdentifiedMode* m = LeastDamped(hover)) {
       const double gamma = flap.model.lock_number, p = flap.model.flap_frequency;
       const double zeta = -gamma / 16.0, omega = std::sqrt(p * p - zeta * zeta);
-      const bool exact = std::abs(m->zeta - zeta) < 1e-6 && std::abs(m->omega - omega) < 1e-6;
+      // Either exponent of the conjugate pair: compare |omega|.
+      const bool exact =
+          std::abs(m->zeta - zeta) < 1e-6 && std::abs(std::abs(m->omega) - omega) < 1e-6;
       std::printf("  closed form: %.6f %+.6fi: %s\n", zeta, omega, exact ? "agrees" : "DIFFERS");
       ok = exact && ok;
+    } else {
+      std::printf("  closed form: no exponent to compare\n");
+      ok = false;
     }
     ok = Print("rigid flap", ra::AnalyzeRigidFlap(flap, 0.3)) && ok;
 

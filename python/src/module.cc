@@ -1,5 +1,5 @@
 // rotoraero._core: the Python bindings of the rotoraero libraries (docs/python.md). The
-// functions here call the same C++ as the CLI (apps/commands.cc): the case reader and
+// functions here call the same C++ as the CLI (apps/commands/): the case reader and
 // model checks (study/case_check.h), the analyses, the JSON writers of io/ and the sweep
 // of study/sweep.h. The friendly API (numpy fields, Dask) is python/rotoraero/*.py.
 #include <pybind11/complex.h>
@@ -38,7 +38,7 @@ using namespace rotoraero;
 
 namespace {
 
-// The CLI's JSON text (apps/commands.cc, JsonText): invalid UTF-8 replaced, not thrown.
+// The CLI's JSON text (apps/commands/shared.cc, JsonText): invalid UTF-8 replaced, not thrown.
 std::string Dump(const nlohmann::json& j) {
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
 }

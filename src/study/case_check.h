@@ -1,4 +1,4 @@
-// The checks of a case that need its models, shared by the CLI (apps/commands.cc) and the
+// The checks of a case that need its models, shared by the CLI (apps/commands/) and the
 // Python package (python/): run by LoadCase as part of validation, so a problem names the
 // key's file and line (or --set) before any work.
 #pragma once
