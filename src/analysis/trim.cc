@@ -206,7 +206,7 @@ TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
       return r;
     };
   } else {
-    name = "fixed controls";
+    name = "fixed-controls trim";
     for (int i = 0; i < kTrimSize; ++i) pinned[i] = i != kTrimLambda || lambda_given;
     rows = [=](const TrimVector& x, const CoupledEvaluation& e) {
       TrimVector r = x - initial;
@@ -225,8 +225,8 @@ TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
   const ResponseTrimEquations equations(solve, rows, pinned);
   TrimSolverOptions options = TrimSolverOptionsFrom(c.trim);
   options.tolerance = std::max(options.tolerance, kResponseTrimTolerance);
+  options.name = name;
   t = SolveTrim(equations, initial, options);
-  t.message = name + ": " + t.message;
   if (!t.converged() && !equations.failure().empty())
     t.message += " (last failed evaluation: " + equations.failure() + ")";
   return t;

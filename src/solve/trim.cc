@@ -50,34 +50,36 @@ TrimResult SolveTrim(const TrimEquations& equations, const TrimVector& initial,
   for (int it = 0;; ++it) {
     store(x, r);
     if (!r.allFinite()) {
-      result.SetFailed(TerminationReason::kNonFinite, "trim: the residual is not finite after " +
+      result.SetFailed(TerminationReason::kNonFinite, options.name +
+                                                          ": the residual is not finite after " +
                                                           std::to_string(it) + " Newton steps");
       return result;
     }
     const double norm = r.cwiseAbs().maxCoeff();
     result.residual_history.push_back(norm);
     if (norm <= options.tolerance) {
-      result.SetConverged("trim converged in " + std::to_string(it) +
+      result.SetConverged(options.name + " converged in " + std::to_string(it) +
                           " Newton steps, max |R| = " + Num(norm));
       return result;
     }
     if (it >= options.max_iterations) {
       result.SetNotConverged(TerminationReason::kIterationLimit,
-                             "trim did not converge in " + std::to_string(it) +
+                             options.name + " did not converge in " + std::to_string(it) +
                                  " Newton steps: max |R| = " + Num(norm) + " > tolerance " +
                                  Num(options.tolerance));
       return result;
     }
     const TrimMatrix j = equations.Jacobian(x);
     if (!j.allFinite()) {
-      result.SetFailed(TerminationReason::kNonFinite,
-                       "trim: the Jacobian is not finite at Newton step " + std::to_string(it));
+      result.SetFailed(
+          TerminationReason::kNonFinite,
+          options.name + ": the Jacobian is not finite at Newton step " + std::to_string(it));
       return result;
     }
     Eigen::FullPivLU<TrimMatrix> lu(j);
     if (!lu.isInvertible()) {
       result.SetFailed(TerminationReason::kSingularMatrix,
-                       "trim: singular Jacobian at Newton step " + std::to_string(it) +
+                       options.name + ": singular Jacobian at Newton step " + std::to_string(it) +
                            " (max |R| = " + Num(norm) + ")");
       return result;
     }
@@ -99,7 +101,7 @@ TrimResult SolveTrim(const TrimEquations& equations, const TrimVector& initial,
       result.iterations = it;
       result.SetNotConverged(
           TerminationReason::kStalled,
-          "trim: no step along the Newton direction reduces the residual at step " +
+          options.name + ": no step along the Newton direction reduces the residual at step " +
               std::to_string(it) + " (max |R| = " + Num(norm) + ")");
       return result;
     }

@@ -15,8 +15,9 @@ namespace rotoraero {
 
 // The defaults are the validated ones of the case files ([trim], docs/case-file.md).
 struct TrimSolverOptions {
-  double tolerance = 1e-10;  // on max_i |R_i|, > 0
-  int max_iterations = 50;   // Newton steps, >= 0
+  double tolerance = 1e-10;   // on max_i |R_i|, > 0
+  int max_iterations = 50;    // Newton steps, >= 0
+  std::string name = "trim";  // the subject of the messages ("coupled trim converged in ...")
 };
 
 // How the trim ended (core/solver_summary.h): kConverged; kNotConverged with

@@ -148,6 +148,21 @@ TEST(TrimTypesTest, WindTunnelTrimOfTheRigidBlade) {
             2e-9);
 }
 
+// A response trim names itself once in its messages: "wind-tunnel trim converged in ...",
+// "coupled trim did not converge in ...", never "... trim: trim ...".
+TEST(TrimTypesTest, ResponseTrimMessagesNameTheTrimOnce) {
+  const Case ok =
+      LoadCase(CasePath("rigid-flap"), {"trim.type=wind-tunnel", "controls.shaft_deg=-3"});
+  EXPECT_EQ(AnalyzeRigidFlap(ok, 0.35).trim.message.rfind("wind-tunnel trim converged in ", 0), 0u);
+  const Case stopped =
+      LoadCase(CasePath("rigid-flap"), {"trim.type=coupled", "trim.max_iterations=1"});
+  const AnalysisResult r = AnalyzeRigidFlap(stopped, 0.35);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.trim.message.rfind("coupled trim did not converge in 1 Newton steps", 0), 0u)
+      << r.trim.message;
+  EXPECT_EQ(r.failure.find("trim: trim"), std::string::npos) << r.failure;
+}
+
 void ExpectKeyError(const std::string& name, const std::vector<std::string>& sets,
                     const std::string& key) {
   try {
