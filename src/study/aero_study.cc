@@ -57,6 +57,25 @@ std::string TomlString(const std::string& s) {
   return out + "\"";
 }
 
+}  // namespace
+
+std::string OverridesText(const std::vector<std::string>& overrides) {
+  if (overrides.empty()) return "(none)";
+  std::vector<std::string> shown;
+  const std::string table = "aero.table=";
+  for (const std::string& o : overrides) {
+    if (o.rfind(table, 0) != 0 || o.size() < table.size() + 2) {
+      shown.push_back(o);
+      continue;
+    }
+    const std::string path = o.substr(table.size() + 1, o.size() - table.size() - 2);
+    shown.push_back(table + TomlString(path.substr(path.find_last_of('/') + 1)));
+  }
+  return fmt::format("`{}`", fmt::join(shown, "`, `"));
+}
+
+namespace {
+
 const SweepPointResult* PointAt(const AeroStudyRun& r, double mu) {
   for (const SweepPointResult& p : r.sweep.points)
     if (paper::Same(p.result.mu, mu)) return &p;
@@ -151,8 +170,7 @@ std::string Direction(double from, double to) {
 // The sentences comparing `v` with the reference `ref` on blade `b`.
 std::string Compare(const AeroStudyBlade& b, const AeroStudyRun& ref, const AeroStudyRun& v,
                     const std::vector<double>& mu, const std::vector<double>& report_mu) {
-  std::string s =
-      fmt::format("- **{}** (`{}`).", v.variant.name, fmt::join(v.variant.overrides, "`, `"));
+  std::string s = fmt::format("- **{}** ({}).", v.variant.name, OverridesText(v.variant.overrides));
   if (!v.not_run.empty()) return s + fmt::format(" Not run: {}\n", v.not_run);
   for (double m : report_mu) {
     const SweepPointResult* pr = PointAt(ref, m);
@@ -379,9 +397,7 @@ AeroStudySummary RunAeroStudy(const AeroStudyOptions& o) {
   }
   for (size_t vi = 0; vi < o.variants.size(); ++vi) {
     const AeroVariant& v = o.variants[vi];
-    rows += fmt::format("| {} | {} |", v.name,
-                        v.overrides.empty() ? std::string("(none)")
-                                            : fmt::format("`{}`", fmt::join(v.overrides, "`, `")));
+    rows += fmt::format("| {} | {} |", v.name, OverridesText(v.overrides));
     for (size_t bi = 0; bi < blades.size(); ++bi)
       rows += fmt::format(" {} |", SweepStatus(sum.runs[bi * o.variants.size() + vi]));
     rows += "\n";

@@ -38,6 +38,10 @@ struct AeroVariant {
 std::vector<AeroVariant> DefaultAeroVariants(
     const std::optional<std::filesystem::path>& cases_dir = std::nullopt);
 
+// The overrides as the report quotes them: `a=1`, `b=2`, or (none); an airfoil table by its
+// file name (the runs read it at an absolute path that depends on the machine).
+std::string OverridesText(const std::vector<std::string>& overrides);
+
 // The shipped airfoil table `name` ("naca0012.c81"): DIR/airfoils/NAME for the first
 // `cases_dir` if given, else the first of: the installed cases directory next to the
 // running executable (BIN/../share/rotoraero/cases), the configured install prefix's and

@@ -213,6 +213,11 @@ TEST(AeroStudyTest, TheDefaultVariantsAndTheAirfoilTable) {
               ::testing::Contains(
                   "aero.table='" +
                   std::filesystem::absolute(dir / "airfoils" / "naca0012.c81").string() + "'"));
+  // The report quotes the table by its file name, the same on every machine.
+  EXPECT_EQ(OverridesText(given[1].overrides),
+            "`aero.model=table`, `aero.table='naca0012.c81'`, `rotor.tip_mach=0.6`");
+  EXPECT_EQ(OverridesText({"aero.table=\"dir/it's.c81\""}), "`aero.table=\"it's.c81\"`");
+  EXPECT_EQ(OverridesText({}), "(none)");
 }
 
 }  // namespace
