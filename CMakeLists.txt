@@ -16,6 +16,7 @@ include(RotoraeroPackage)
 include(CTest)
 option(ROTORAERO_BUILD_BENCH "Build the benchmarks" ON)
 option(ROTORAERO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(ROTORAERO_SKIP_SLOW_TESTS "Do not build the tests labelled slow (the sanitizer build)" OFF)
 option(ROTORAERO_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies SANITIZE)" OFF)
 
 if(ROTORAERO_FUZZ)
