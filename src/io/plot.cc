@@ -262,6 +262,17 @@ std::optional<fs::path> SearchPath(const char* program) {
 
 }  // namespace
 
+PlotSpec TipTorsionPlot(std::string title) {
+  return {.title = std::move(title),
+          .x = "psi_deg",
+          .x_axis = {"azimuth ψ", "deg"},
+          .y_axis = {"elastic torsion at the tip φ", "deg"},
+          .x_min = 0.0,
+          .x_max = 360.0,
+          .x_tic = 45.0,
+          .zero_line = true};
+}
+
 const std::optional<fs::path>& FindGnuplot() {
   static const std::optional<fs::path> found = SearchPath("gnuplot");
   return found;

@@ -52,6 +52,10 @@ struct PlotSpec {
   std::string unstable_title = "unstable";
 };
 
+// The tip torsion over one revolution (the paper's Fig. 12): x the column psi_deg over 0 to
+// 360 deg, y the elastic torsion in degrees, a zero line; the series are the caller's.
+PlotSpec TipTorsionPlot(std::string title);
+
 enum class PlotStatus {
   kOk,         // script, PNG and SVG written
   kNoGnuplot,  // script written; gnuplot is not on PATH

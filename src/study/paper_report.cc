@@ -67,17 +67,9 @@ void ExponentFigure(Report& rep, const Run& run, const Figure& f) {
 
 void TipFigure(Report& rep, const Run& run, const Figure& f) {
   const std::string name = fmt::format("fig{:02d}", f.number);
-  PlotSpec ps{
-      .title = fmt::format("Fig. {}: {}, tip torsion at μ = {}", f.number,
-                           run.blade == BladeKind::kStiff ? "stiff in-plane" : "soft in-plane",
-                           FormatDouble(f.tip_mu)),
-      .x = "psi_deg",
-      .x_axis = {"azimuth ψ", "deg"},
-      .y_axis = {"elastic torsion at the tip φ", "deg"},
-      .x_min = 0.0,
-      .x_max = 360.0,
-      .x_tic = 45.0,
-      .zero_line = true};
+  PlotSpec ps = TipTorsionPlot(fmt::format(
+      "Fig. {}: {}, tip torsion at μ = {}", f.number,
+      run.blade == BladeKind::kStiff ? "stiff in-plane" : "soft in-plane", FormatDouble(f.tip_mu)));
   for (double v : kOffsets)
     ps.series.push_back({"torsion_deg",
                          {{run.key(), FormatOverrideValue(v)}, {"mu", FormatDouble(f.tip_mu)}},

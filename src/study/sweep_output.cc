@@ -275,14 +275,8 @@ SweepOutput WriteSweepOutput(const std::filesystem::path& dir, const std::string
     double mu = mus.front();
     for (double m : mus)
       if (std::abs(m - target) < std::abs(mu - target)) mu = m;
-    PlotSpec ps{.title = fmt::format("{}: tip torsion at μ = {}", case_name, FormatDouble(mu)),
-                .x = "psi_deg",
-                .x_axis = {"azimuth ψ", "deg"},
-                .y_axis = {"elastic torsion at the tip φ", "deg"},
-                .x_min = 0.0,
-                .x_max = 360.0,
-                .x_tic = 45.0,
-                .zero_line = true};
+    PlotSpec ps =
+        TipTorsionPlot(fmt::format("{}: tip torsion at μ = {}", case_name, FormatDouble(mu)));
     for (int first : lines) {
       std::vector<PlotFilter> where = LineFilters(r.points[first].point);
       where.push_back({"mu", FormatDouble(mu)});
