@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 #include <Eigen/LU>
@@ -175,6 +176,41 @@ double TrustedExponentChange(const std::vector<FloquetExponent>& fine,
   return worst;
 }
 
+// Eq. (16) determines q(0) unless a multiplier of Phi(2 pi) is 1 (docs/solvers.md,
+// "Is I - Phi singular?"). Judged on the multipliers: exponents known to `accuracy` per
+// rev place each multiplier within 2 pi |Lambda| accuracy, so one within 100 times that
+// of 1 (at most 1e-2) is 1 as far as Phi can tell. Not on the smallest singular value of
+// I - Phi: a change of the coordinates' scales (Phi -> D^-1 Phi D, D diagonal) keeps the
+// multipliers and moves it at will; in nodal coordinates (slopes beside the rates of
+// 800/rev modes) it is 6e-6 with every multiplier 0.1 or more from 1. Returns a failure
+// with the multiplier nearest 1, or nothing.
+std::optional<SolverSummary> SingularityOfEq16(const FloquetResult& floquet, double accuracy,
+                                               const char* accuracy_name) {
+  const double floor = std::min(100.0 * 2.0 * kPi * accuracy, 1e-2);
+  const FloquetExponent* nearest = nullptr;
+  for (const FloquetExponent& e : floquet.exponents)
+    if (!nearest || std::abs(1.0 - e.multiplier) < std::abs(1.0 - nearest->multiplier))
+      nearest = &e;
+  if (nearest && std::abs(1.0 - nearest->multiplier) > floor) return std::nullopt;
+  const int n = static_cast<int>(floquet.transition.rows());
+  const double sigma_min =
+      Eigen::JacobiSVD<Eigen::MatrixXd>(Eigen::MatrixXd::Identity(n, n) - floquet.transition)
+          .singularValues()(n - 1);
+  SolverSummary singular;
+  singular.SetFailed(
+      TerminationReason::kSingularMatrix,
+      fmt::format(
+          "I - Phi(2 pi) is singular: the multiplier {:.6g}{:+.6g}i (exponent {:.3g}{:+.3g}i "
+          "per rev) is within {:.3g} of 1, <= {:.3g} (100 x 2 pi x the {} {:.3g}); "
+          "smallest singular value of I - Phi {:.3g}: the linearized system has no "
+          "isolated periodic solution",
+          nearest ? nearest->multiplier.real() : 1.0, nearest ? nearest->multiplier.imag() : 0.0,
+          nearest ? nearest->zeta : 0.0, nearest ? nearest->omega : 0.0,
+          nearest ? std::abs(1.0 - nearest->multiplier) : 0.0, floor, accuracy_name, accuracy,
+          sigma_min));
+  return singular;
+}
+
 // One linear periodic problem q' = B q + f solved from K propagators: Phi(2 pi) and its
 // exponents, q(0) from Eq. (16) and q at the K + 1 interval ends.
 struct PropagatorSolution {
@@ -184,7 +220,7 @@ struct PropagatorSolution {
 };
 
 PropagatorSolution SolveByPropagators(const LinearFunction& Bf, int n, int intervals,
-                                      double sigma_floor) {
+                                      double accuracy) {
   PropagatorSolution out;
   const Propagators p = ComputePropagators(Bf, n, intervals, true);
   out.floquet.rhs_evaluations = 2L * intervals;
@@ -207,18 +243,11 @@ PropagatorSolution SolveByPropagators(const LinearFunction& Bf, int n, int inter
   out.floquet.SetConverged("");
   // qbar(2 pi) from qbar(0) = 0 (Eq. P4), then Eq. (16).
   const Eigen::VectorXd qbar = p.March(Eigen::VectorXd::Zero(n)).back();
-  const Eigen::MatrixXd I_minus_phi = Eigen::MatrixXd::Identity(n, n) - out.floquet.transition;
-  const double sigma_min = Eigen::JacobiSVD<Eigen::MatrixXd>(I_minus_phi).singularValues()(n - 1);
-  if (!(sigma_min > sigma_floor)) {
-    out.status.SetFailed(
-        TerminationReason::kSingularMatrix,
-        fmt::format(
-            "I - Phi(2 pi) is singular (smallest singular value {:.3g} <= {:.3g}, the accuracy of "
-            "Phi): a Floquet multiplier is 1, the linearized system has no isolated periodic "
-            "solution",
-            sigma_min, sigma_floor));
+  if (auto singular = SingularityOfEq16(out.floquet, accuracy, "propagator accuracy")) {
+    out.status = *singular;
     return out;
   }
+  const Eigen::MatrixXd I_minus_phi = Eigen::MatrixXd::Identity(n, n) - out.floquet.transition;
   out.q = p.March(Eigen::PartialPivLU<Eigen::MatrixXd>(I_minus_phi).solve(qbar));
   out.status.SetConverged("");
   return out;
@@ -274,11 +303,10 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
         Eigen::VectorXd unused;
         linear.Evaluate(psi, B, f ? f : &unused);
       };
-      const double sigma_floor = std::min(100.0 * options.propagator_accuracy, 1e-2);
       auto solve = [&](int K) {
         it.steps += K;
         it.function_evaluations += 2L * K;
-        return SolveByPropagators(Bf, n, K, sigma_floor);
+        return SolveByPropagators(Bf, n, K, options.propagator_accuracy);
       };
       PropagatorSolution solution;
       if (intervals > 0) {
@@ -287,9 +315,10 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
         // Step doubling at the first iteration (docs/solvers.md, "Number of intervals"):
         // fourth order, so the error of the finer solution is about 1/15 of the change.
         int K = stored;
-        PropagatorSolution coarse = solve(K);
-        solution = coarse;
-        while (coarse.status.converged() && K < kMaxPropagatorIntervals) {
+        // At kMaxPropagatorIntervals the finest solution is used as it is.
+        solution = solve(K);
+        while (solution.status.converged() && K < kMaxPropagatorIntervals) {
+          const PropagatorSolution coarse = std::move(solution);
           solution = solve(2 * K);
           K *= 2;
           if (!solution.status.converged()) break;
@@ -298,7 +327,6 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
           const double de =
               TrustedExponentChange(solution.floquet.exponents, coarse.floquet.exponents);
           if (std::max(dq, de) / 15.0 <= options.propagator_accuracy) break;
-          coarse = std::move(solution);
         }
         intervals = K;
       }
@@ -343,23 +371,13 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
         return report;
       }
       // Eq. (16): [I - Phi^k(2 pi)] q^{k+1}(0) = qbar^k(2 pi). Phi carries an integration
-      // error of ~10-100 e_R: a smaller singular value of I - Phi (a multiplier at 1) leaves
-      // q^{k+1}(0) undetermined.
-      const Eigen::MatrixXd I_minus_phi = Eigen::MatrixXd::Identity(n, n) - floquet.transition;
-      const double sigma_min =
-          Eigen::JacobiSVD<Eigen::MatrixXd>(I_minus_phi).singularValues()(n - 1);
-      const double sigma_floor = std::min(100.0 * options.ode.tolerance, 1e-2);
-      if (!(sigma_min > sigma_floor)) {
-        SolverSummary singular;
-        singular.SetFailed(
-            TerminationReason::kSingularMatrix,
-            fmt::format("I - Phi(2 pi) is singular (smallest singular value {:.3g} <= {:.3g}, the "
-                        "integration error of Phi): a Floquet multiplier is 1, the linearized "
-                        "system has no isolated periodic solution",
-                        sigma_min, sigma_floor));
-        finish(&singular);
+      // error of ~10-100 e_R: a multiplier that near 1 leaves q^{k+1}(0) undetermined.
+      if (auto singular =
+              SingularityOfEq16(floquet, options.ode.tolerance, "integration tolerance")) {
+        finish(&*singular);
         return report;
       }
+      const Eigen::MatrixXd I_minus_phi = Eigen::MatrixXd::Identity(n, n) - floquet.transition;
       const Eigen::PartialPivLU<Eigen::MatrixXd> lu(I_minus_phi);
       const Eigen::VectorXd q0 = lu.solve(qbar.x_final);
       // q^{k+1}(psi): Eq. (6) from q^{k+1}(0), stored (dense output at equally spaced

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 #include <Eigen/LU>
+#include <Eigen/SVD>
+#include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/constants.h"
 #include "core/error.h"
@@ -195,6 +197,59 @@ TEST(QuasilinearizationTest, SingularMonodromyIsReported) {
   EXPECT_EQ(r.reason, TerminationReason::kSingularMatrix) << r.BriefReport();
   EXPECT_NE(r.message.find("I - Phi(2 pi) is singular"), std::string::npos) << r.message;
   EXPECT_EQ(r.history.size(), 1u);
+}
+
+// A change of scale of the coordinates, p = D^-1 q with D diagonal, keeps the multipliers
+// of Phi and moves the smallest singular value of I - Phi at will: Eq. (16) is judged on
+// the multipliers (docs/solvers.md, "Is I - Phi singular?").
+Eigen::MatrixXd Scaled(const Eigen::MatrixXd& A, const Eigen::VectorXd& d) {
+  return d.cwiseInverse().asDiagonal() * A * d.asDiagonal();
+}
+
+TEST(QuasilinearizationTest, BadlyScaledCoordinatesAreNotSingular) {
+  // x'' + 0.1 x' + 1.105 x = 1 in p = (x, 1e6 x'): multipliers exp(2 pi (-0.05 +- 1.05 i)),
+  // far from 1; periodic solution x = 1 / 1.105, x' = 0.
+  Eigen::MatrixXd A0(2, 2);
+  A0 << 0, 1, -1.105, -0.1;
+  const Eigen::Vector2d d(1.0, 1e-6);
+  const Eigen::MatrixXd A = Scaled(A0, d);
+  const Eigen::VectorXd c = d.cwiseInverse().asDiagonal() * Eigen::Vector2d(0, 1);
+  const ConstantCoefficientSystem system(A, c);
+  // The smallest singular value of I - Phi is below 2e-5, the floor the propagator
+  // method used to apply to it (100 x its default accuracy 2e-7).
+  const Eigen::MatrixXd phi = (2.0 * kPi * A).exp();
+  EXPECT_LT(
+      Eigen::JacobiSVD<Eigen::MatrixXd>(Eigen::Matrix2d::Identity() - phi).singularValues()(1),
+      1e-5);
+  for (SolutionMethod method : {SolutionMethod::kPropagator, SolutionMethod::kIntegrate}) {
+    QuasilinearizationOptions o = Options(Integrator::kAdams, 1e-10, 1e-6);
+    o.method = method;
+    if (method == SolutionMethod::kPropagator) o.samples = 64;
+    const QuasilinearizationReport r = SolvePeriodicResponse(system, o);
+    ASSERT_TRUE(r.converged()) << r.FullReport();
+    EXPECT_NEAR(r.q(1.0)(0), 1.0 / 1.105, 1e-7);
+    EXPECT_NEAR(r.q(1.0)(1) * 1e-6, 0.0, 1e-7);  // x'
+  }
+}
+
+TEST(QuasilinearizationTest, SingularMonodromyIsReportedInAnyScaling) {
+  // x'' + x = 1 as in SingularMonodromyIsReported, by propagators, unscaled and in
+  // p = (x, 1e6 x'): the multipliers are 1 in both.
+  Eigen::MatrixXd A0(2, 2);
+  A0 << 0, 1, -1, 0;
+  for (double scale : {1.0, 1e-6}) {
+    const Eigen::Vector2d d(1.0, scale);
+    const ConstantCoefficientSystem system(Scaled(A0, d),
+                                           d.cwiseInverse().asDiagonal() * Eigen::Vector2d(0, 1));
+    QuasilinearizationOptions o = Options(Integrator::kAdams, 1e-10, 1e-6);
+    o.method = SolutionMethod::kPropagator;
+    o.samples = 64;
+    const QuasilinearizationReport r = SolvePeriodicResponse(system, o);
+    EXPECT_EQ(r.termination, Termination::kFailed) << r.BriefReport();
+    EXPECT_EQ(r.reason, TerminationReason::kSingularMatrix) << r.BriefReport();
+    EXPECT_NE(r.message.find("the multiplier 1"), std::string::npos) << r.message;
+    EXPECT_EQ(r.history.size(), 1u);
+  }
 }
 
 }  // namespace
