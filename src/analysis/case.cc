@@ -15,6 +15,9 @@ QuasilinearizationOptions QuasilinearizationOptionsFrom(const SolutionOptions& s
   options.samples = solution.samples;
   options.method = solution.method;
   options.predictive_stop = solution.method == SolutionMethod::kPropagator;
+  // The nodal model is a check on the modal basis to 2e-3 per rev (issue 11); its modes
+  // up to ~800/rev need 4096 intervals for 2e-7 but 1024 for 1e-5 (docs/solvers.md).
+  if (solution.coordinates == Coordinates::kNodal) options.propagator_accuracy = 1e-5;
   return options;
 }
 

@@ -358,7 +358,9 @@ std::vector<CaseKey> MakeCaseKeys() {
           EnumMember<Coordinates>([](auto& c) -> auto& { return c.solution.coordinates; },
                                   {{"modal", Coordinates::kModal}, {"nodal", Coordinates::kNodal}}))
           .Doc("`\"modal\"`: the modal transformation of the paper; `\"nodal\"`: all nodal "
-               "degrees of freedom"),
+               "degrees of freedom, the complete basis (stiff baseline: about 1 s in hover, 7 s "
+               "at mu = 0.3; exponents to 1e-5 per rev, "
+               "[solvers.md](solvers.md#propagator-method))"),
       Row("solution.jacobian",
           EnumMember<JacobianMethod>(
               [](auto& c) -> auto& { return c.solution.jacobian; },

@@ -1,10 +1,9 @@
 // ctest-labels: verification slow
 // Basis convergence of the default basis (analysis/case.h, solution.modes = 12) at the
 // stiff baseline's worst point, mu = 0.5: its least damped exponents against a much
-// larger modal basis. The reference would be the nodal model (every degree of freedom),
-// but a nodal analysis at mu = 0.5 does not finish in 10 minutes today (issue 11), so
-// the reference is the 18-mode basis; 13 to 20 modes agree with it to 7e-4 on these
-// modes (docs/user-guide.md, "Basis convergence").
+// larger modal basis, the 18-mode basis (the nodal model, every degree of freedom, takes
+// about 33 s at mu = 0.5); 13 to 20 modes agree with it to 7e-4 on these modes
+// (docs/user-guide.md, "Basis convergence").
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,8 +29,7 @@ AnalysisResult AnalyzeStiff(const std::vector<std::string>& sets, double mu = 0.
 }
 
 // The nodal model (every degree of freedom, propagator method) against the 18-mode basis
-// in hover, where it finishes in seconds (at mu = 0.5 it does not yet: docs/solvers.md,
-// "Speed"). Measured: the labelled real parts agree to 2.7e-4, lag1-3 to 9e-5.
+// in hover. Measured: the labelled real parts agree to 2.7e-4, lag1-3 to 9e-5.
 TEST(NodalModelTest, MatchesALargeBasisInHover) {
   const AnalysisResult nodal = AnalyzeStiff({"solution.coordinates=nodal"}, 0.0);
   const AnalysisResult ref = AnalyzeStiff({"solution.modes=18"}, 0.0);
@@ -42,6 +40,23 @@ TEST(NodalModelTest, MatchesALargeBasisInHover) {
     const double a = Zeta(nodal, label), b = Zeta(ref, label);
     ASSERT_TRUE(std::isfinite(a) && std::isfinite(b)) << label;
     EXPECT_NEAR(a, b, 2e-3) << label << ": nodal " << a << ", 18 modes " << b;
+  }
+}
+
+// The same in forward flight, mu = 0.3 (docs/solvers.md, "Nodal model"; about 10 s),
+// against 24 modes: the 18-mode basis' lag3 is 2.0e-3 off (-0.00825) where 24 and 30
+// modes (the complete basis of the 30 degrees of freedom, equal to the nodal model to
+// 1e-10) give the nodal -0.00627. Measured: lag1-3, flap1-3, torsion1-2 within 4.4e-6.
+TEST(NodalModelTest, MatchesALargeBasisAtMu03) {
+  const AnalysisResult nodal = AnalyzeStiff({"solution.coordinates=nodal"}, 0.3);
+  const AnalysisResult ref = AnalyzeStiff({"solution.modes=24"}, 0.3);
+  ASSERT_TRUE(nodal.ok()) << nodal.failure;
+  ASSERT_TRUE(ref.ok()) << ref.failure;
+  for (const char* label :
+       {"lag1", "lag2", "lag3", "flap1", "flap2", "flap3", "torsion1", "torsion2"}) {
+    const double a = Zeta(nodal, label), b = Zeta(ref, label);
+    ASSERT_TRUE(std::isfinite(a) && std::isfinite(b)) << label;
+    EXPECT_NEAR(a, b, 2e-3) << label << ": nodal " << a << ", 24 modes " << b;
   }
 }
 
