@@ -199,14 +199,20 @@ class Monodromy {
     }
   }
   int intervals() const { return k_; }
-  // exp(Omega_k) at s, k = 0..K-1.
-  std::vector<Eigen::MatrixXd> Propagators(double s) const {
-    std::vector<Eigen::MatrixXd> e(k_);
-    for (int k = 0; k < k_; ++k) {
-      const Eigen::MatrixXd a1 = B0_ + s * d_[2 * k], a2 = B0_ + s * d_[2 * k + 1];
-      e[k] = MagnusExponent(a1, a2, h_).exp();
+  // exp(Omega_k) at s, k = 0..K-1 (those of the last s are kept: the continuation ends
+  // at s = 1, where the periodic eigenvectors need them again).
+  const std::vector<Eigen::MatrixXd>& Propagators(double s) const {
+    if (e_.empty() || s != s_) {
+      e_.resize(k_);
+      Eigen::MatrixXd a1(n_, n_), a2(n_, n_);
+      for (int k = 0; k < k_; ++k) {
+        a1 = B0_ + s * d_[2 * k];
+        a2 = B0_ + s * d_[2 * k + 1];
+        e_[k] = MagnusPropagator(a1, a2, h_);
+      }
+      s_ = s;
     }
-    return e;
+    return e_;
   }
   Eigen::MatrixXd operator()(double s) const {
     Eigen::MatrixXd phi = Eigen::MatrixXd::Identity(n_, n_);
@@ -219,6 +225,8 @@ class Monodromy {
   double h_;
   Eigen::MatrixXd B0_;
   std::vector<Eigen::MatrixXd> d_;
+  mutable double s_ = 0.0;
+  mutable std::vector<Eigen::MatrixXd> e_;
 };
 
 // Two pairs that lock at the same j/2 per rev give four real multipliers, and the two
@@ -281,13 +289,16 @@ Eigen::MatrixXd ContinuationStart(const ModeReference& reference, int n) {
 Eigen::VectorXd HarmonicEnergy(const Eigen::MatrixXcd& p, double omega_principal, bool is_real) {
   const int K = static_cast<int>(p.cols());
   const int lo = -K / 2 + 1;
-  Eigen::VectorXd energy = Eigen::VectorXd::Zero(K);
-  for (int idx = 0; idx < K; ++idx) {
-    const int k = lo + idx;
-    Eigen::VectorXcd c = Eigen::VectorXcd::Zero(p.rows());
-    for (int j = 0; j < K; ++j) c += std::polar(1.0 / K, -2.0 * kPi * k * j / K) * p.col(j);
-    energy[idx] = c.squaredNorm();
-  }
+  // c_k = 1/K sum_j exp(-2 pi i k j / K) p_j for all k at once: C = p W.
+  const SampleAngles& angles = SampleAnglesOf(K);
+  Eigen::MatrixXcd W(K, K);
+  for (int idx = 0; idx < K; ++idx)
+    for (int j = 0; j < K; ++j) {
+      const int m = static_cast<int>(((static_cast<long>(lo + idx) * j) % K + K) % K);
+      W(j, idx) = Complex(angles.cos[m] / K, -angles.sin[m] / K);
+    }
+  const Eigen::MatrixXcd C = p * W;
+  Eigen::VectorXd energy = C.colwise().squaredNorm().transpose();
   if (is_real) {
     const int mirror_shift = static_cast<int>(std::lround(2.0 * omega_principal));
     Eigen::VectorXd merged = Eigen::VectorXd::Zero(K);

@@ -10,6 +10,14 @@
 
 namespace rotoraero {
 
+// cos and sin of the n sample angles 2 pi m / n, m = 0..n-1 (k psi_j is the angle of
+// m = k j mod n): computed once per thread and n, so that the discrete Fourier sums
+// of equally spaced samples need no trigonometric calls.
+struct SampleAngles {
+  std::vector<double> cos, sin;
+};
+const SampleAngles& SampleAnglesOf(int n);
+
 class PeriodicInterpolant {
  public:
   PeriodicInterpolant() = default;

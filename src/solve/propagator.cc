@@ -9,12 +9,70 @@
 
 namespace rotoraero {
 
-Eigen::MatrixXd MagnusExponent(const Eigen::MatrixXd& A1, const Eigen::MatrixXd& A2, double h) {
+namespace {
+
+// Work matrices of at most kSmall rows live on the stack (no allocation per interval):
+// the rigid flapping blade and other few-state systems.
+constexpr int kSmall = 6;
+template <int Max>
+using Work = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, Max, Max>;
+
+template <class M>
+M Magnus(const M& A1, const M& A2, double h) {
   // Blanes, Casas, Oteo & Ros (2009) Eq. (253).
-  Eigen::MatrixXd omega = 0.5 * h * (A1 + A2);
+  M omega = 0.5 * h * (A1 + A2);
   omega.noalias() += (std::sqrt(3.0) / 12.0 * h * h) * (A2 * A1);
   omega.noalias() -= (std::sqrt(3.0) / 12.0 * h * h) * (A1 * A2);
   return omega;
+}
+
+// ComputePropagators with work matrices of at most Max rows (Eigen::Dynamic: any).
+template <int Max>
+Propagators PropagatorsWith(const LinearFunction& Bf, int n, int intervals, bool forced) {
+  using M = Work<Max>;
+  const double h = 2.0 * kPi / intervals;
+  Propagators p;
+  p.E.resize(intervals);
+  if (forced) p.g.resize(intervals);
+  Eigen::MatrixXd B1(n, n), B2(n, n);
+  Eigen::VectorXd f1(n), f2(n);
+  M A1(n, n), A2(n, n), e(n + 1, n + 1);
+  M augmented = M::Zero(n + 1, n + 1);
+  for (int k = 0; k < intervals; ++k) {
+    double psi1, psi2;
+    GaussPoints(k, intervals, &psi1, &psi2);
+    Bf(psi1, &B1, forced ? &f1 : nullptr);
+    Bf(psi2, &B2, forced ? &f2 : nullptr);
+    A1 = B1;
+    A2 = B2;
+    if (!forced) {
+      e = Magnus(A1, A2, h).exp();
+      p.E[k] = e;
+      continue;
+    }
+    // y = [q; 1], y' = [[B, f], [0, 0]] y: the same Magnus step (Eq. P2); its exponent's
+    // last column is h/2 (f1 + f2) + sqrt(3)/12 h^2 (A2 f1 - A1 f2).
+    augmented.topLeftCorner(n, n) = Magnus(A1, A2, h);
+    augmented.topRightCorner(n, 1) =
+        0.5 * h * (f1 + f2) + std::sqrt(3.0) / 12.0 * h * h * (A2 * f1 - A1 * f2);
+    e = augmented.exp();
+    p.E[k] = e.topLeftCorner(n, n);
+    p.g[k] = e.topRightCorner(n, 1);
+  }
+  return p;
+}
+
+}  // namespace
+
+Eigen::MatrixXd MagnusExponent(const Eigen::MatrixXd& A1, const Eigen::MatrixXd& A2, double h) {
+  return Magnus(A1, A2, h);
+}
+
+Eigen::MatrixXd MagnusPropagator(const Eigen::MatrixXd& A1, const Eigen::MatrixXd& A2, double h) {
+  if (A1.rows() > kSmall) return Magnus(A1, A2, h).exp();
+  const Work<kSmall> a1 = A1, a2 = A2;
+  const Work<kSmall> e = Magnus(a1, a2, h).exp();
+  return e;
 }
 
 void GaussPoints(int k, int intervals, double* psi1, double* psi2) {
@@ -43,32 +101,8 @@ std::vector<Eigen::VectorXd> Propagators::March(const Eigen::VectorXd& q0) const
 
 Propagators ComputePropagators(const LinearFunction& Bf, int n, int intervals, bool forced) {
   ROTORAERO_ASSERT(n > 0 && intervals > 0);
-  const double h = 2.0 * kPi / intervals;
-  Propagators p;
-  p.E.resize(intervals);
-  if (forced) p.g.resize(intervals);
-  Eigen::MatrixXd A1(n, n), A2(n, n);
-  Eigen::VectorXd f1(n), f2(n);
-  Eigen::MatrixXd augmented = Eigen::MatrixXd::Zero(n + 1, n + 1);
-  for (int k = 0; k < intervals; ++k) {
-    double psi1, psi2;
-    GaussPoints(k, intervals, &psi1, &psi2);
-    Bf(psi1, &A1, forced ? &f1 : nullptr);
-    Bf(psi2, &A2, forced ? &f2 : nullptr);
-    if (!forced) {
-      p.E[k] = MagnusExponent(A1, A2, h).exp();
-      continue;
-    }
-    // y = [q; 1], y' = [[B, f], [0, 0]] y: the same Magnus step (Eq. P2); its exponent's
-    // last column is h/2 (f1 + f2) + sqrt(3)/12 h^2 (A2 f1 - A1 f2).
-    augmented.topLeftCorner(n, n) = MagnusExponent(A1, A2, h);
-    augmented.topRightCorner(n, 1) =
-        0.5 * h * (f1 + f2) + std::sqrt(3.0) / 12.0 * h * h * (A2 * f1 - A1 * f2);
-    const Eigen::MatrixXd e = augmented.exp();
-    p.E[k] = e.topLeftCorner(n, n);
-    p.g[k] = e.topRightCorner(n, 1);
-  }
-  return p;
+  if (n + 1 <= kSmall) return PropagatorsWith<kSmall>(Bf, n, intervals, forced);
+  return PropagatorsWith<Eigen::Dynamic>(Bf, n, intervals, forced);
 }
 
 FloquetResult MagnusFloquet(const MatrixFunction& B, int n, int intervals) {

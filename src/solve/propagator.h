@@ -24,6 +24,9 @@ using LinearFunction = std::function<void(double psi, Eigen::MatrixXd* B, Eigen:
 //   Omega = h/2 (A1 + A2) + sqrt(3)/12 h^2 [A2, A1].
 Eigen::MatrixXd MagnusExponent(const Eigen::MatrixXd& A1, const Eigen::MatrixXd& A2, double h);
 
+// exp(Omega), the propagator of that interval (work on the stack for a few states).
+Eigen::MatrixXd MagnusPropagator(const Eigen::MatrixXd& A1, const Eigen::MatrixXd& A2, double h);
+
 // The Gauss points of interval k of K over [0, 2 pi).
 void GaussPoints(int k, int intervals, double* psi1, double* psi2);
 
