@@ -1,5 +1,6 @@
 #include "solve/periodic_interpolant.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -34,17 +35,27 @@ PeriodicInterpolant::PeriodicInterpolant(const Eigen::MatrixXd& samples)
   const SampleAngles& angles = SampleAnglesOf(n_);
   const int d = static_cast<int>(samples.rows());
   const int k_max = n_ / 2;
-  cos_.setZero(d, k_max + 1);
-  sin_.setZero(d, k_max + 1);
-  for (int k = 0; k <= k_max; ++k) {
-    // Nyquist and mean terms carry half the weight of the others.
-    const bool half = k == 0 || (n_ % 2 == 0 && k == k_max);
-    const double scale = (half ? 1.0 : 2.0) / n_;
-    for (int j = 0; j < n_; ++j) {
-      const int m = static_cast<int>(static_cast<long>(k) * j % n_);
-      cos_.col(k) += scale * angles.cos[m] * samples.col(j);
-      if (!half) sin_.col(k) += scale * angles.sin[m] * samples.col(j);
+  cos_.resize(d, k_max + 1);
+  sin_.resize(d, k_max + 1);
+  // The discrete Fourier sums as products with the weights of kBlock harmonics at a time
+  // (bounded work memory for large N): the mean and Nyquist terms carry half the weight of
+  // the others, and their sines are zero.
+  constexpr int kBlock = 64;
+  Eigen::MatrixXd wc(n_, std::min(kBlock, k_max + 1)), ws(n_, wc.cols());
+  for (int k0 = 0; k0 <= k_max; k0 += kBlock) {
+    const int width = std::min(kBlock, k_max + 1 - k0);
+    for (int i = 0; i < width; ++i) {
+      const int k = k0 + i;
+      const bool half = k == 0 || (n_ % 2 == 0 && k == k_max);
+      const double scale = (half ? 1.0 : 2.0) / n_;
+      for (int j = 0; j < n_; ++j) {
+        const int m = static_cast<int>(static_cast<long>(k) * j % n_);
+        wc(j, i) = scale * angles.cos[m];
+        ws(j, i) = half ? 0.0 : scale * angles.sin[m];
+      }
     }
+    cos_.middleCols(k0, width).noalias() = samples * wc.leftCols(width);
+    sin_.middleCols(k0, width).noalias() = samples * ws.leftCols(width);
   }
 }
 
@@ -56,15 +67,22 @@ void PeriodicInterpolant::Evaluate(double psi, Eigen::VectorXd* x, Eigen::Vector
   c.resize(k_max + 1);
   s.resize(k_max + 1);
   const double c1 = std::cos(psi), s1 = std::sin(psi);
+  // Angle addition: serially up to kChains, then kChains independent recurrences
+  // from (cos, sin) of kChains psi (no latency-bound chain through all k).
+  constexpr int kChains = 8;
   double ck = 1.0, sk = 0.0;
   c(0) = ck;
   s(0) = sk;
-  for (int k = 1; k <= k_max; ++k) {  // angle-addition recurrence
+  for (int k = 1; k <= std::min(k_max, kChains); ++k) {
     const double next = ck * c1 - sk * s1;
     sk = sk * c1 + ck * s1;
     ck = next;
     c(k) = ck;
     s(k) = sk;
+  }
+  for (int k = kChains + 1; k <= k_max; ++k) {
+    c(k) = c(k - kChains) * ck - s(k - kChains) * sk;
+    s(k) = s(k - kChains) * ck + c(k - kChains) * sk;
   }
   if (x) {
     x->noalias() = cos_ * c;

@@ -1,6 +1,7 @@
 #include "solve/propagator.h"
 
 #include <cmath>
+#include <type_traits>
 
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -11,11 +12,20 @@ namespace rotoraero {
 
 namespace {
 
-// Work matrices of at most kSmall rows live on the stack (no allocation per interval):
-// the rigid flapping blade and other few-state systems.
-constexpr int kSmall = 6;
-template <int Max>
-using Work = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, Max, Max>;
+// Few-state systems (the rigid flapping blade) use fixed-size work matrices: no
+// allocation and unrolled products per interval. N = Eigen::Dynamic: any size.
+template <int N>
+constexpr int kPlusOne = N == Eigen::Dynamic ? Eigen::Dynamic : N + 1;
+
+template <class F>
+decltype(auto) WithSize(int n, F&& f) {
+  switch (n) {
+    case 2: return f(std::integral_constant<int, 2>{});
+    case 3: return f(std::integral_constant<int, 3>{});
+    case 4: return f(std::integral_constant<int, 4>{});
+    default: return f(std::integral_constant<int, Eigen::Dynamic>{});
+  }
+}
 
 template <class M>
 M Magnus(const M& A1, const M& A2, double h) {
@@ -26,18 +36,22 @@ M Magnus(const M& A1, const M& A2, double h) {
   return omega;
 }
 
-// ComputePropagators with work matrices of at most Max rows (Eigen::Dynamic: any).
-template <int Max>
-Propagators PropagatorsWith(const LinearFunction& Bf, int n, int intervals, bool forced) {
-  using M = Work<Max>;
+// ComputePropagators with N x N work matrices.
+template <int N>
+Propagators PropagatorsOfSize(const LinearFunction& Bf, int n, int intervals, bool forced) {
+  using M = Eigen::Matrix<double, N, N>;
+  using Augmented = Eigen::Matrix<double, kPlusOne<N>, kPlusOne<N>>;
+  using V = Eigen::Matrix<double, N, 1>;
   const double h = 2.0 * kPi / intervals;
   Propagators p;
   p.E.resize(intervals);
   if (forced) p.g.resize(intervals);
   Eigen::MatrixXd B1(n, n), B2(n, n);
   Eigen::VectorXd f1(n), f2(n);
-  M A1(n, n), A2(n, n), e(n + 1, n + 1);
-  M augmented = M::Zero(n + 1, n + 1);
+  M A1(n, n), A2(n, n);
+  V w1(n), w2(n);
+  Augmented e(n + 1, n + 1);
+  Augmented augmented = Augmented::Zero(n + 1, n + 1);
   for (int k = 0; k < intervals; ++k) {
     double psi1, psi2;
     GaussPoints(k, intervals, &psi1, &psi2);
@@ -46,15 +60,16 @@ Propagators PropagatorsWith(const LinearFunction& Bf, int n, int intervals, bool
     A1 = B1;
     A2 = B2;
     if (!forced) {
-      e = Magnus(A1, A2, h).exp();
-      p.E[k] = e;
+      p.E[k] = Magnus(A1, A2, h).exp();
       continue;
     }
+    w1 = f1;
+    w2 = f2;
     // y = [q; 1], y' = [[B, f], [0, 0]] y: the same Magnus step (Eq. P2); its exponent's
     // last column is h/2 (f1 + f2) + sqrt(3)/12 h^2 (A2 f1 - A1 f2).
     augmented.topLeftCorner(n, n) = Magnus(A1, A2, h);
     augmented.topRightCorner(n, 1) =
-        0.5 * h * (f1 + f2) + std::sqrt(3.0) / 12.0 * h * h * (A2 * f1 - A1 * f2);
+        0.5 * h * (w1 + w2) + std::sqrt(3.0) / 12.0 * h * h * (A2 * w1 - A1 * w2);
     e = augmented.exp();
     p.E[k] = e.topLeftCorner(n, n);
     p.g[k] = e.topRightCorner(n, 1);
@@ -69,10 +84,11 @@ Eigen::MatrixXd MagnusExponent(const Eigen::MatrixXd& A1, const Eigen::MatrixXd&
 }
 
 Eigen::MatrixXd MagnusPropagator(const Eigen::MatrixXd& A1, const Eigen::MatrixXd& A2, double h) {
-  if (A1.rows() > kSmall) return Magnus(A1, A2, h).exp();
-  const Work<kSmall> a1 = A1, a2 = A2;
-  const Work<kSmall> e = Magnus(a1, a2, h).exp();
-  return e;
+  return WithSize(static_cast<int>(A1.rows()), [&](auto size) -> Eigen::MatrixXd {
+    using M = Eigen::Matrix<double, decltype(size)::value, decltype(size)::value>;
+    const M a1 = A1, a2 = A2;
+    return Magnus(a1, a2, h).exp();
+  });
 }
 
 void GaussPoints(int k, int intervals, double* psi1, double* psi2) {
@@ -101,8 +117,9 @@ std::vector<Eigen::VectorXd> Propagators::March(const Eigen::VectorXd& q0) const
 
 Propagators ComputePropagators(const LinearFunction& Bf, int n, int intervals, bool forced) {
   ROTORAERO_ASSERT(n > 0 && intervals > 0);
-  if (n + 1 <= kSmall) return PropagatorsWith<kSmall>(Bf, n, intervals, forced);
-  return PropagatorsWith<Eigen::Dynamic>(Bf, n, intervals, forced);
+  return WithSize(n, [&](auto size) {
+    return PropagatorsOfSize<decltype(size)::value>(Bf, n, intervals, forced);
+  });
 }
 
 FloquetResult MagnusFloquet(const MatrixFunction& B, int n, int intervals) {
