@@ -1,6 +1,7 @@
 #include "solve/propagator.h"
 
 #include <cmath>
+#include <type_traits>
 
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -9,12 +10,85 @@
 
 namespace rotoraero {
 
-Eigen::MatrixXd MagnusExponent(const Eigen::MatrixXd& A1, const Eigen::MatrixXd& A2, double h) {
+namespace {
+
+// Few-state systems (the rigid flapping blade) use fixed-size work matrices: no
+// allocation and unrolled products per interval. N = Eigen::Dynamic: any size.
+template <int N>
+constexpr int kPlusOne = N == Eigen::Dynamic ? Eigen::Dynamic : N + 1;
+
+template <class F>
+decltype(auto) WithSize(int n, F&& f) {
+  switch (n) {
+    case 2: return f(std::integral_constant<int, 2>{});
+    case 3: return f(std::integral_constant<int, 3>{});
+    case 4: return f(std::integral_constant<int, 4>{});
+    default: return f(std::integral_constant<int, Eigen::Dynamic>{});
+  }
+}
+
+template <class M>
+M Magnus(const M& A1, const M& A2, double h) {
   // Blanes, Casas, Oteo & Ros (2009) Eq. (253).
-  Eigen::MatrixXd omega = 0.5 * h * (A1 + A2);
+  M omega = 0.5 * h * (A1 + A2);
   omega.noalias() += (std::sqrt(3.0) / 12.0 * h * h) * (A2 * A1);
   omega.noalias() -= (std::sqrt(3.0) / 12.0 * h * h) * (A1 * A2);
   return omega;
+}
+
+// ComputePropagators with N x N work matrices.
+template <int N>
+Propagators PropagatorsOfSize(const LinearFunction& Bf, int n, int intervals, bool forced) {
+  using M = Eigen::Matrix<double, N, N>;
+  using Augmented = Eigen::Matrix<double, kPlusOne<N>, kPlusOne<N>>;
+  using V = Eigen::Matrix<double, N, 1>;
+  const double h = 2.0 * kPi / intervals;
+  Propagators p;
+  p.E.resize(intervals);
+  if (forced) p.g.resize(intervals);
+  Eigen::MatrixXd B1(n, n), B2(n, n);
+  Eigen::VectorXd f1(n), f2(n);
+  M A1(n, n), A2(n, n);
+  V w1(n), w2(n);
+  Augmented e(n + 1, n + 1);
+  Augmented augmented = Augmented::Zero(n + 1, n + 1);
+  for (int k = 0; k < intervals; ++k) {
+    double psi1, psi2;
+    GaussPoints(k, intervals, &psi1, &psi2);
+    Bf(psi1, &B1, forced ? &f1 : nullptr);
+    Bf(psi2, &B2, forced ? &f2 : nullptr);
+    A1 = B1;
+    A2 = B2;
+    if (!forced) {
+      p.E[k] = Magnus(A1, A2, h).exp();
+      continue;
+    }
+    w1 = f1;
+    w2 = f2;
+    // y = [q; 1], y' = [[B, f], [0, 0]] y: the same Magnus step (Eq. P2); its exponent's
+    // last column is h/2 (f1 + f2) + sqrt(3)/12 h^2 (A2 f1 - A1 f2).
+    augmented.topLeftCorner(n, n) = Magnus(A1, A2, h);
+    augmented.topRightCorner(n, 1) =
+        0.5 * h * (w1 + w2) + std::sqrt(3.0) / 12.0 * h * h * (A2 * w1 - A1 * w2);
+    e = augmented.exp();
+    p.E[k] = e.topLeftCorner(n, n);
+    p.g[k] = e.topRightCorner(n, 1);
+  }
+  return p;
+}
+
+}  // namespace
+
+Eigen::MatrixXd MagnusExponent(const Eigen::MatrixXd& A1, const Eigen::MatrixXd& A2, double h) {
+  return Magnus(A1, A2, h);
+}
+
+Eigen::MatrixXd MagnusPropagator(const Eigen::MatrixXd& A1, const Eigen::MatrixXd& A2, double h) {
+  return WithSize(static_cast<int>(A1.rows()), [&](auto size) -> Eigen::MatrixXd {
+    using M = Eigen::Matrix<double, decltype(size)::value, decltype(size)::value>;
+    const M a1 = A1, a2 = A2;
+    return Magnus(a1, a2, h).exp();
+  });
 }
 
 void GaussPoints(int k, int intervals, double* psi1, double* psi2) {
@@ -43,32 +117,9 @@ std::vector<Eigen::VectorXd> Propagators::March(const Eigen::VectorXd& q0) const
 
 Propagators ComputePropagators(const LinearFunction& Bf, int n, int intervals, bool forced) {
   ROTORAERO_ASSERT(n > 0 && intervals > 0);
-  const double h = 2.0 * kPi / intervals;
-  Propagators p;
-  p.E.resize(intervals);
-  if (forced) p.g.resize(intervals);
-  Eigen::MatrixXd A1(n, n), A2(n, n);
-  Eigen::VectorXd f1(n), f2(n);
-  Eigen::MatrixXd augmented = Eigen::MatrixXd::Zero(n + 1, n + 1);
-  for (int k = 0; k < intervals; ++k) {
-    double psi1, psi2;
-    GaussPoints(k, intervals, &psi1, &psi2);
-    Bf(psi1, &A1, forced ? &f1 : nullptr);
-    Bf(psi2, &A2, forced ? &f2 : nullptr);
-    if (!forced) {
-      p.E[k] = MagnusExponent(A1, A2, h).exp();
-      continue;
-    }
-    // y = [q; 1], y' = [[B, f], [0, 0]] y: the same Magnus step (Eq. P2); its exponent's
-    // last column is h/2 (f1 + f2) + sqrt(3)/12 h^2 (A2 f1 - A1 f2).
-    augmented.topLeftCorner(n, n) = MagnusExponent(A1, A2, h);
-    augmented.topRightCorner(n, 1) =
-        0.5 * h * (f1 + f2) + std::sqrt(3.0) / 12.0 * h * h * (A2 * f1 - A1 * f2);
-    const Eigen::MatrixXd e = augmented.exp();
-    p.E[k] = e.topLeftCorner(n, n);
-    p.g[k] = e.topRightCorner(n, 1);
-  }
-  return p;
+  return WithSize(n, [&](auto size) {
+    return PropagatorsOfSize<decltype(size)::value>(Bf, n, intervals, forced);
+  });
 }
 
 FloquetResult MagnusFloquet(const MatrixFunction& B, int n, int intervals) {
