@@ -43,7 +43,8 @@ TEST(NodalModelTest, MatchesALargeBasisInHover) {
   }
 }
 
-// The same in forward flight, mu = 0.3 (docs/solvers.md, "Nodal model"; about 10 s),
+// The same in forward flight, mu = 0.3 (docs/solvers.md, "Nodal model"; about 10 s CPU,
+// 42 s wall in the full suite at -j2 on the loaded 2-core machine),
 // against 24 modes: the 18-mode basis' lag3 is 2.0e-3 off (-0.00825) where 24 and 30
 // modes (the complete basis of the 30 degrees of freedom, equal to the nodal model to
 // 1e-10) give the nodal -0.00627. Measured: lag1-3, flap1-3, torsion1-2 within 4.4e-6.
