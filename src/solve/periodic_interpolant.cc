@@ -35,8 +35,7 @@ PeriodicInterpolant::PeriodicInterpolant(const Eigen::MatrixXd& samples)
   const SampleAngles& angles = SampleAnglesOf(n_);
   const int d = static_cast<int>(samples.rows());
   const int k_max = n_ / 2;
-  cos_.resize(d, k_max + 1);
-  sin_.resize(d, k_max + 1);
+  coefficients_.resize(d, 2 * (k_max + 1));
   // The discrete Fourier sums as products with the weights of kBlock harmonics at a time
   // (bounded work memory for large N): the mean and Nyquist terms carry half the weight of
   // the others, and their sines are zero.
@@ -54,18 +53,19 @@ PeriodicInterpolant::PeriodicInterpolant(const Eigen::MatrixXd& samples)
         ws(j, i) = half ? 0.0 : scale * angles.sin[m];
       }
     }
-    cos_.middleCols(k0, width).noalias() = samples * wc.leftCols(width);
-    sin_.middleCols(k0, width).noalias() = samples * ws.leftCols(width);
+    coefficients_.middleCols(k0, width).noalias() = samples * wc.leftCols(width);
+    coefficients_.middleCols(k_max + 1 + k0, width).noalias() = samples * ws.leftCols(width);
   }
 }
 
 void PeriodicInterpolant::Evaluate(double psi, Eigen::VectorXd* x, Eigen::VectorXd* xdot) const {
   ROTORAERO_ASSERT(n_ > 0);
-  const int k_max = static_cast<int>(cos_.cols()) - 1;
+  const int k_max = static_cast<int>(coefficients_.cols()) / 2 - 1;
   // Work vectors kept per thread: Evaluate is called at every Gauss point.
-  thread_local Eigen::VectorXd c, s, kc, ks;
-  c.resize(k_max + 1);
-  s.resize(k_max + 1);
+  thread_local Eigen::VectorXd t, dt;  // [cos(k psi); sin(k psi)], its derivative
+  t.resize(2 * (k_max + 1));
+  auto c = t.head(k_max + 1);
+  auto s = t.tail(k_max + 1);
   const double c1 = std::cos(psi), s1 = std::sin(psi);
   // Angle addition: serially up to kChains, then kChains independent recurrences
   // from (cos, sin) of kChains psi (no latency-bound chain through all k).
@@ -84,19 +84,14 @@ void PeriodicInterpolant::Evaluate(double psi, Eigen::VectorXd* x, Eigen::Vector
     c(k) = c(k - kChains) * ck - s(k - kChains) * sk;
     s(k) = s(k - kChains) * ck + c(k - kChains) * sk;
   }
-  if (x) {
-    x->noalias() = cos_ * c;
-    x->noalias() += sin_ * s;
-  }
+  if (x) x->noalias() = coefficients_ * t;
   if (xdot) {
-    kc.resize(k_max + 1);
-    ks.resize(k_max + 1);
+    dt.resize(t.size());
     for (int k = 0; k <= k_max; ++k) {
-      kc(k) = k * c(k);
-      ks(k) = k * s(k);
+      dt(k) = -k * s(k);
+      dt(k_max + 1 + k) = k * c(k);
     }
-    xdot->noalias() = sin_ * kc;
-    xdot->noalias() -= cos_ * ks;
+    xdot->noalias() = coefficients_ * dt;
   }
 }
 

@@ -28,7 +28,7 @@ class PeriodicInterpolant {
 
   bool empty() const { return n_ == 0; }
   int samples() const { return n_; }
-  int dimension() const { return static_cast<int>(cos_.rows()); }
+  int dimension() const { return static_cast<int>(coefficients_.rows()); }
   // Value and derivative at psi (any real psi); either may be null.
   void Evaluate(double psi, Eigen::VectorXd* x, Eigen::VectorXd* xdot) const;
   // The stored sample j.
@@ -38,7 +38,8 @@ class PeriodicInterpolant {
  private:
   int n_ = 0;
   Eigen::MatrixXd samples_;
-  Eigen::MatrixXd cos_, sin_;  // d x (K + 1) coefficients of cos(k psi), sin(k psi)
+  // d x 2 (K + 1): the coefficients of cos(k psi), k = 0..K, then of sin(k psi).
+  Eigen::MatrixXd coefficients_;
 };
 
 }  // namespace rotoraero

@@ -20,10 +20,14 @@ constexpr int kPlusOne = N == Eigen::Dynamic ? Eigen::Dynamic : N + 1;
 template <class F>
 decltype(auto) WithSize(int n, F&& f) {
   switch (n) {
-    case 2: return f(std::integral_constant<int, 2>{});
-    case 3: return f(std::integral_constant<int, 3>{});
-    case 4: return f(std::integral_constant<int, 4>{});
-    default: return f(std::integral_constant<int, Eigen::Dynamic>{});
+    case 2:
+      return f(std::integral_constant<int, 2>{});
+    case 3:
+      return f(std::integral_constant<int, 3>{});
+    case 4:
+      return f(std::integral_constant<int, 4>{});
+    default:
+      return f(std::integral_constant<int, Eigen::Dynamic>{});
   }
 }
 
