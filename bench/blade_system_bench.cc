@@ -1,5 +1,6 @@
 // Cost of one evaluation of the blade's first-order system and of its Jacobians
-// (6 coupled modes, stiff in-plane baseline, mu = 0.3).
+// (6 coupled modes, stiff in-plane baseline, mu = 0.3; modal_ad_12: the default basis of
+// 12 coupled modes, the Jacobian of every table sample of BM_ElasticDefault).
 #include <benchmark/benchmark.h>
 
 #include "io/case_reader.h"
@@ -12,9 +13,9 @@ struct Setup {
   Case c;
   Structure s;
   std::unique_ptr<BladeSystem> sys;
-  Setup(Coordinates coords, JacobianMethod jac)
+  Setup(Coordinates coords, JacobianMethod jac, int modes)
       : c(LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml",
-                   {"solution.modes=6"})),
+                   {"solution.modes=" + std::to_string(modes)})),
         s(BuildStructure(c)) {
     c.solution.coordinates = coords;
     BladeSystemOptions o;
@@ -24,8 +25,9 @@ struct Setup {
   }
 };
 
-void Evaluate(benchmark::State& state, Coordinates coords, JacobianMethod jac, bool with_jac) {
-  Setup s(coords, jac);
+void Evaluate(benchmark::State& state, Coordinates coords, JacobianMethod jac, bool with_jac,
+              int modes = 6) {
+  Setup s(coords, jac, modes);
   const int n = s.sys->size();
   Eigen::VectorXd q = 0.01 * Eigen::VectorXd::Ones(n), qd = 0.01 * Eigen::VectorXd::Ones(n), F;
   Eigen::MatrixXd A, B;
@@ -39,6 +41,7 @@ void Evaluate(benchmark::State& state, Coordinates coords, JacobianMethod jac, b
 
 BENCHMARK_CAPTURE(Evaluate, modal_value, Coordinates::kModal, JacobianMethod::kAutomatic, false);
 BENCHMARK_CAPTURE(Evaluate, modal_ad, Coordinates::kModal, JacobianMethod::kAutomatic, true);
+BENCHMARK_CAPTURE(Evaluate, modal_ad_12, Coordinates::kModal, JacobianMethod::kAutomatic, true, 12);
 BENCHMARK_CAPTURE(Evaluate, modal_fd, Coordinates::kModal, JacobianMethod::kFiniteDifference, true);
 BENCHMARK_CAPTURE(Evaluate, nodal_ad, Coordinates::kNodal, JacobianMethod::kAutomatic, true);
 

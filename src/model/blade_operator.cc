@@ -52,9 +52,10 @@ Frame<T> SectionFrame(const Jet<T>& a, const Jet<T>& b, const Jet<T>& t) {
   SinCos(b, &sb, &cb);
   SinCos(t, &st, &ct);
   Frame<T> f;
+  const Jet<T> casb = ca * sb, sasb = sa * sb;
   f.e_xi = {ca * cb, sa * cb, sb};
-  f.e_eta = {-(ca * sb * st) - sa * ct, -(sa * sb * st) + ca * ct, cb * st};
-  f.e_zeta = {-(ca * sb * ct) + sa * st, -(sa * sb * ct) - ca * st, cb * ct};
+  f.e_eta = {-(casb * st) - sa * ct, -(sasb * st) + ca * ct, cb * st};
+  f.e_zeta = {-(casb * ct) + sa * st, -(sasb * ct) - ca * st, cb * ct};
   const T& Sa = sa.v;
   const T& Ca = ca.v;
   const T& Sb = sb.v;
@@ -122,22 +123,16 @@ std::vector<Jet<T>> Foreshortening(const Mesh& mesh,
   return u;
 }
 
-}  // namespace
-
-BladeOperator::BladeOperator(const Mesh& mesh, std::shared_ptr<const SectionModel> aero,
-                             double air_density)
-    : mesh_(mesh), aero_(std::move(aero)), air_density_(air_density) {}
-
+// Section aerodynamic kinematics at station g from its pitch `theta` and frame `fr`
+// (computed once per station by BladeOperator::Coefficients); `inflow` as there.
 template <class T>
-SectionKinematics<T> BladeOperator::AeroKinematics(double psi, const OperatingPoint& op, int g,
-                                                   const std::array<Jet<T>, kNumFields>& f,
-                                                   const Jet<T>& u,
-                                                   const std::array<T, 3>* inflow) const {
-  const auto& st = mesh_.stations()[g];
-  const double cbt = std::cos(mesh_.precone()), sbt = std::sin(mesh_.precone());
-  const double e = mesh_.root_offset();
-  Jet<T> theta = Pitch(psi, op, st.twist, f[kPhi]);
-  Frame<T> fr = SectionFrame(f[kV1], f[kW1], theta);
+SectionKinematics<T> AeroKinematicsOf(const Mesh& mesh, double psi, const OperatingPoint& op, int g,
+                                      const std::array<Jet<T>, kNumFields>& f, const Jet<T>& u,
+                                      const Jet<T>& theta, const Frame<T>& fr,
+                                      const std::array<T, 3>* inflow) {
+  const auto& st = mesh.stations()[g];
+  const double cbt = std::cos(mesh.precone()), sbt = std::sin(mesh.precone());
+  const double e = mesh.root_offset();
   // Elastic-axis position in hub axes and its rate.
   Jet<T> px = u;
   px.v = px.v + st.x;
@@ -170,8 +165,15 @@ SectionKinematics<T> BladeOperator::AeroKinematics(double psi, const OperatingPo
   }
   // To blade axes.
   Jet<T> bx = cbt * vx + sbt * vz, by = vy, bz = -sbt * vx + cbt * vz;
-  // Only the value and first derivative of these products are used.
-  auto dot = [&](const Vec3<T>& e3) { return bx * e3[0] + by * e3[1] + bz * e3[2]; };
+  // Only the value and first derivative of these products are used (the operations of
+  // the jet products, without the second derivative).
+  auto dot = [&](const Vec3<T>& e3) {
+    Jet<T> r;
+    r.v = bx.v * e3[0].v + by.v * e3[1].v + bz.v * e3[2].v;
+    r.d = (bx.d * e3[0].v + bx.v * e3[0].d) + (by.d * e3[1].v + by.v * e3[1].d) +
+          (bz.d * e3[2].v + bz.v * e3[2].d);
+    return r;
+  };
   Jet<T> ur = dot(fr.e_xi), ut = -dot(fr.e_eta), up = -dot(fr.e_zeta);
   SectionKinematics<T> k;
   k.u_R = ur.v;
@@ -183,6 +185,22 @@ SectionKinematics<T> BladeOperator::AeroKinematics(double psi, const OperatingPo
   k.pitch_accel = spin.d;
   k.r = r_disc;
   return k;
+}
+
+}  // namespace
+
+BladeOperator::BladeOperator(const Mesh& mesh, std::shared_ptr<const SectionModel> aero,
+                             double air_density)
+    : mesh_(mesh), aero_(std::move(aero)), air_density_(air_density) {}
+
+template <class T>
+SectionKinematics<T> BladeOperator::AeroKinematics(double psi, const OperatingPoint& op, int g,
+                                                   const std::array<Jet<T>, kNumFields>& f,
+                                                   const Jet<T>& u,
+                                                   const std::array<T, 3>* inflow) const {
+  const Jet<T> theta = Pitch(psi, op, mesh_.stations()[g].twist, f[kPhi]);
+  return AeroKinematicsOf(mesh_, psi, op, g, f, u, theta, SectionFrame(f[kV1], f[kW1], theta),
+                          inflow);
 }
 
 template <class T>
@@ -226,7 +244,7 @@ void BladeOperator::Coefficients(double psi, const OperatingPoint& op,
     }
     if (terms.aerodynamic && aero_ && air_density_ > 0.0) {
       PhaseScope aero_phase(Phase::kAerodynamic);
-      SectionKinematics<T> k = AeroKinematics(psi, op, g, f, u[g], inflow);
+      SectionKinematics<T> k = AeroKinematicsOf(mesh_, psi, op, g, f, u[g], theta, fr, inflow);
       SectionLoads<T> l = aero_->Loads(k, {mesh_.chord(), st.x_A}, air_density_);
       for (int i = 0; i < 3; ++i)
         P0[i] =

@@ -19,25 +19,24 @@ namespace {
 void SeedDirections(const Eigen::MatrixXd& s, int k0, int nk,
                     std::vector<std::array<Jet<Ad>, kNumFields>>* jets) {
   const int n = static_cast<int>(s.cols());
-  for (size_t g = 0; g < jets->size(); ++g)
-    for (int f = 0; f < kNumFields; ++f) {
-      const int r = static_cast<int>(g) * kNumFields + f;
-      Jet<Ad>& jt = (*jets)[g][f];
+  for (auto& station : *jets)
+    for (Jet<Ad>& jt : station) {
       jt.v.derivatives().setZero();
       jt.d.derivatives().setZero();
       jt.dd.derivatives().setZero();
-      for (int i = 0; i < nk; ++i) {
-        const int j = k0 + i;
-        if (j >= 3 * n) continue;
-        const double sv = s(r, j % n);
-        if (j < n)
-          jt.v.derivatives()(i) = sv;
-        else if (j < 2 * n)
-          jt.d.derivatives()(i) = sv;
-        else
-          jt.dd.derivatives()(i) = sv;
-      }
     }
+  for (int i = 0; i < nk; ++i) {
+    const int j = k0 + i;
+    if (j >= 3 * n) break;
+    const int part = j / n;
+    const auto col = s.col(j % n);
+    for (size_t g = 0; g < jets->size(); ++g)
+      for (int f = 0; f < kNumFields; ++f) {
+        Jet<Ad>& jt = (*jets)[g][f];
+        Ad& x = part == 0 ? jt.v : part == 1 ? jt.d : jt.dd;
+        x.derivatives()(i) = col(static_cast<int>(g) * kNumFields + f);
+      }
+  }
 }
 
 }  // namespace
@@ -101,7 +100,8 @@ void BladeSystem::ResidualValue(double psi, const Eigen::VectorXd& y, const Eige
 
 void BladeSystem::ResidualJacobianAd(double psi, const Eigen::VectorXd& y,
                                      const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
-                                     const OperatorTerms& terms, Eigen::MatrixXd* J) const {
+                                     const OperatorTerms& terms, Eigen::MatrixXd* J,
+                                     Eigen::VectorXd* R) const {
   const int nin = 3 * n_;
   J->resize(n_, nin);
   std::vector<std::array<Jet<Ad>, kNumFields>> jets;
@@ -115,6 +115,12 @@ void BladeSystem::ResidualJacobianAd(double psi, const Eigen::VectorXd& y,
     for (int r = 0; r < ns_ * kNumFields; ++r)
       dc.row(r) = c[r / kNumFields][r % kNumFields].derivatives().transpose();
     J->middleCols(k0, nk) = -(g_ * dc.leftCols(nk));
+  }
+  if (R) {
+    // The values are those of ResidualValue: the same operations on the same doubles.
+    Eigen::VectorXd cv(ns_ * kNumFields);
+    for (int r = 0; r < ns_ * kNumFields; ++r) cv(r) = c[r / kNumFields][r % kNumFields].value();
+    *R = -(g_ * cv);
   }
 }
 
@@ -194,14 +200,18 @@ void BladeSystem::InflowResidual(double psi, const Eigen::VectorXd& y, const Eig
 void BladeSystem::Residual(double psi, const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
                            const Eigen::VectorXd& ydd, Eigen::VectorXd* R, Eigen::MatrixXd* Ry,
                            Eigen::MatrixXd* Ryd, Eigen::MatrixXd* Rydd) const {
-  Eigen::VectorXd r0;
-  ResidualValue(psi, y, yd, ydd, &r0);
-  if (R) *R = r0;
-  if (!Ry && !Ryd && !Rydd) return;
+  if (!Ry && !Ryd && !Rydd) {
+    if (R) ResidualValue(psi, y, yd, ydd, R);
+    return;
+  }
   Eigen::MatrixXd J(n_, 3 * n_);
   if (options_.jacobian == JacobianMethod::kAutomatic) {
-    ResidualJacobianAd(psi, y, yd, ydd, options_.terms, &J);
+    // R from the AD evaluation's values.
+    ResidualJacobianAd(psi, y, yd, ydd, options_.terms, &J, R);
   } else {
+    Eigen::VectorXd r0;
+    ResidualValue(psi, y, yd, ydd, &r0);
+    if (R) *R = r0;
     // Celi & Friedmann Eqs. (20)-(21): forward differences with step h.
     const double h = options_.fd_step;
     Eigen::VectorXd z[3] = {y, yd, ydd}, r1;

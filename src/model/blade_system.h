@@ -81,7 +81,7 @@ class BladeSystem : public PeriodicSystem {
                      const Eigen::VectorXd& ydd, Eigen::VectorXd* R) const;
   void ResidualJacobianAd(double psi, const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
                           const Eigen::VectorXd& ydd, const OperatorTerms& terms,
-                          Eigen::MatrixXd* J) const;
+                          Eigen::MatrixXd* J, Eigen::VectorXd* R = nullptr) const;
   void InflowResidualValue(double psi, const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
                            const Eigen::VectorXd& ydd, const Eigen::Vector3d& d, Eigen::VectorXd* R,
                            Eigen::Vector3d* D) const;
