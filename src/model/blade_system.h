@@ -29,7 +29,7 @@ struct BladeSystemOptions {
   OperatorTerms terms;
 };
 
-class BladeSystem : public PeriodicSystem {
+class BladeSystem : public PeriodicSystemWithJacobians {
  public:
   // `basis`: nodal dofs = basis * y (num_dofs x n).
   BladeSystem(BladeOperator op, const OperatingPoint& point, Eigen::MatrixXd basis,
@@ -68,10 +68,6 @@ class BladeSystem : public PeriodicSystem {
                  std::vector<std::array<Jet<T>, kNumFields>>* jets) const;
 
  protected:
-  void DoEvaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
-                  Eigen::VectorXd* F) const override {
-    DoEvaluateJacobians(psi, q, qdot, F, nullptr, nullptr);
-  }
   void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                            Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
                            Eigen::MatrixXd* dFdqdot) const override;

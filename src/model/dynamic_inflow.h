@@ -37,7 +37,7 @@ struct DynamicInflowParameters {
 DynamicInflowParameters PittPetersParameters(int blades, double mu, double lambda, double lambda_i,
                                              const Eigen::Matrix3Xd& reference);
 
-class DynamicInflowSystem : public PeriodicSystem {
+class DynamicInflowSystem : public PeriodicSystemWithJacobians {
  public:
   // `blade` must outlive the system and have air. `modes`: the mode reference of the
   // coupled state (the blade's, its continuation start extended to 2n + 3).
@@ -54,10 +54,6 @@ class DynamicInflowSystem : public PeriodicSystem {
                                    const Eigen::VectorXd& qdot) const;
 
  protected:
-  void DoEvaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
-                  Eigen::VectorXd* F) const override {
-    DoEvaluateJacobians(psi, q, qdot, F, nullptr, nullptr);
-  }
   void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                            Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
                            Eigen::MatrixXd* dFdqdot) const override;

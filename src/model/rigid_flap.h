@@ -42,7 +42,7 @@ struct RigidFlapControls {
   double inflow = 0.0;
 };
 
-class RigidFlap : public PeriodicSystem {
+class RigidFlap : public PeriodicSystemWithJacobians {
  public:
   explicit RigidFlap(const RigidFlapParameters& parameters);
 
@@ -57,10 +57,6 @@ class RigidFlap : public PeriodicSystem {
   const RigidFlapParameters& parameters() const { return p_; }
 
  protected:
-  void DoEvaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
-                  Eigen::VectorXd* F) const override {
-    DoEvaluateJacobians(psi, q, qdot, F, nullptr, nullptr);
-  }
   void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                            Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
                            Eigen::MatrixXd* dFdqdot) const override;

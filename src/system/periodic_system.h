@@ -8,8 +8,9 @@
 // sizes and dispatches to the model's protected DoEvaluate (value) or
 // DoEvaluateJacobians (value and Jacobians). A model that implements only DoEvaluate gets
 // its Jacobians by central differences (system/finite_difference.h); a model with
-// analytic or AD Jacobians overrides DoEvaluateJacobians and is checked against the
-// differences with system/jacobian_check.h (docs/architecture.md).
+// analytic or AD Jacobians derives from PeriodicSystemWithJacobians, overrides
+// DoEvaluateJacobians only and is checked against the differences with
+// system/jacobian_check.h (docs/architecture.md).
 #pragma once
 
 #include <string>
@@ -64,6 +65,19 @@ class PeriodicSystem {
   virtual void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q,
                                    const Eigen::VectorXd& qdot, Eigen::VectorXd* F,
                                    Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot) const;
+};
+
+// A model with analytic or AD Jacobians: its DoEvaluateJacobians, called with both
+// Jacobians null, also gives the value alone.
+class PeriodicSystemWithJacobians : public PeriodicSystem {
+ protected:
+  void DoEvaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                  Eigen::VectorXd* F) const final {
+    DoEvaluateJacobians(psi, q, qdot, F, nullptr, nullptr);
+  }
+  void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                           Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
+                           Eigen::MatrixXd* dFdqdot) const override = 0;
 };
 
 }  // namespace rotoraero

@@ -16,7 +16,7 @@ namespace rotoraero {
 // characteristic numbers a_r(q), b_r(q) [Abramowitz & Stegun, Table 20.1]: there
 // tr Phi(2 pi) = +2 (a_0, b_2, a_2, ...: period pi in t) or -2 (b_1, a_1, ...: period
 // 2 pi in t).
-class MathieuSystem : public PeriodicSystem {
+class MathieuSystem : public PeriodicSystemWithJacobians {
  public:
   MathieuSystem(double a, double q) : a_(a), q_(q) {}
   int size() const override { return 2; }
@@ -24,10 +24,6 @@ class MathieuSystem : public PeriodicSystem {
   double Stiffness(double psi) const;
 
  protected:
-  void DoEvaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
-                  Eigen::VectorXd* F) const override {
-    DoEvaluateJacobians(psi, q, qdot, F, nullptr, nullptr);
-  }
   void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                            Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
                            Eigen::MatrixXd* dFdqdot) const override;
@@ -41,17 +37,13 @@ class MathieuSystem : public PeriodicSystem {
 // (imaginary parts mod 1), and the periodic solution is the constant q = -A^{-1} c.
 // Modes: for A = [0 I; -K -C] (n = 2m), one reference mode per coordinate with the
 // frequency sqrt(K_ii), labels "mode1", "mode2", ...
-class ConstantCoefficientSystem : public PeriodicSystem {
+class ConstantCoefficientSystem : public PeriodicSystemWithJacobians {
  public:
   explicit ConstantCoefficientSystem(Eigen::MatrixXd A, Eigen::VectorXd c = Eigen::VectorXd());
   int size() const override { return static_cast<int>(A_.rows()); }
   ModeReference Modes() const override;
 
  protected:
-  void DoEvaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
-                  Eigen::VectorXd* F) const override {
-    DoEvaluateJacobians(psi, q, qdot, F, nullptr, nullptr);
-  }
   void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                            Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
                            Eigen::MatrixXd* dFdqdot) const override;
@@ -76,7 +68,7 @@ struct DuffingParameters {
   double b = -0.4;
 };
 
-class ManufacturedDuffing : public PeriodicSystem {
+class ManufacturedDuffing : public PeriodicSystemWithJacobians {
  public:
   explicit ManufacturedDuffing(const DuffingParameters& p = {}) : p_(p) {}
   int size() const override { return 2; }
@@ -86,10 +78,6 @@ class ManufacturedDuffing : public PeriodicSystem {
   const DuffingParameters& parameters() const { return p_; }
 
  protected:
-  void DoEvaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
-                  Eigen::VectorXd* F) const override {
-    DoEvaluateJacobians(psi, q, qdot, F, nullptr, nullptr);
-  }
   void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                            Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
                            Eigen::MatrixXd* dFdqdot) const override;
@@ -105,7 +93,7 @@ class ManufacturedDuffing : public PeriodicSystem {
 // symmetric couplings of size `coupling` (relative). A stand-in for a blade with m
 // modes, for the Floquet benchmark and the mode identification tests. Modes "mode1"..
 // with frequencies w_i.
-class CoupledOscillators : public PeriodicSystem {
+class CoupledOscillators : public PeriodicSystemWithJacobians {
  public:
   explicit CoupledOscillators(int modes, double coupling = 0.05, double damping = 0.04);
   int size() const override { return 2 * m_; }
@@ -115,10 +103,6 @@ class CoupledOscillators : public PeriodicSystem {
   const Eigen::VectorXd& frequencies() const { return w_; }
 
  protected:
-  void DoEvaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
-                  Eigen::VectorXd* F) const override {
-    DoEvaluateJacobians(psi, q, qdot, F, nullptr, nullptr);
-  }
   void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                            Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
                            Eigen::MatrixXd* dFdqdot) const override;
