@@ -324,15 +324,8 @@ void WriteFigure1(Report& rep, const Run& v, const Run& vc) {
   for (size_t i = 0; i < ta.psi_deg.size(); ++i)
     t.AddRow({ta.psi_deg[i], ta.torsion_deg[i], b->result.tip.torsion_deg[i]});
   rep.Csv("fig01.csv", t);
-  PlotSpec ps{
-      .title = "Fig. 1: validation, stiff in-plane, tip torsion at μ = " + FormatDouble(kTable1Mu),
-      .x = "psi_deg",
-      .x_axis = {"azimuth ψ", "deg"},
-      .y_axis = {"elastic torsion at the tip φ", "deg"},
-      .x_min = 0.0,
-      .x_max = 360.0,
-      .x_tic = 45.0,
-      .zero_line = true};
+  PlotSpec ps = TipTorsionPlot("Fig. 1: validation, stiff in-plane, tip torsion at μ = " +
+                               FormatDouble(kTable1Mu));
   ps.series.push_back({"uncoupled", {}, v.BasisName(), SeriesStyle::kLines});
   ps.series.push_back({"coupled", {}, vc.BasisName(), SeriesStyle::kDashed});
   rep.Plot("fig01.csv", ps, "fig01");

@@ -28,38 +28,31 @@ AnalysisResult AnalyzeStiff(const std::vector<std::string>& sets, double mu = 0.
   return Analyze(c, BuildStructure(c), mu);
 }
 
-// The nodal model (every degree of freedom, propagator method) against the 18-mode basis
-// in hover. Measured: the labelled real parts agree to 2.7e-4, lag1-3 to 9e-5.
-TEST(NodalModelTest, MatchesALargeBasisInHover) {
-  const AnalysisResult nodal = AnalyzeStiff({"solution.coordinates=nodal"}, 0.0);
-  const AnalysisResult ref = AnalyzeStiff({"solution.modes=18"}, 0.0);
+// The nodal model's labelled real parts against a basis of `modes` modes at `mu`, within
+// issue 11's 2e-3 per rev.
+void ExpectNodalMatchesBasis(double mu, int modes) {
+  const AnalysisResult nodal = AnalyzeStiff({"solution.coordinates=nodal"}, mu);
+  const AnalysisResult ref = AnalyzeStiff({"solution.modes=" + std::to_string(modes)}, mu);
   ASSERT_TRUE(nodal.ok()) << nodal.failure;
   ASSERT_TRUE(ref.ok()) << ref.failure;
   for (const char* label :
        {"lag1", "lag2", "lag3", "flap1", "flap2", "flap3", "torsion1", "torsion2"}) {
     const double a = Zeta(nodal, label), b = Zeta(ref, label);
     ASSERT_TRUE(std::isfinite(a) && std::isfinite(b)) << label;
-    EXPECT_NEAR(a, b, 2e-3) << label << ": nodal " << a << ", 18 modes " << b;
+    EXPECT_NEAR(a, b, 2e-3) << label << ": nodal " << a << ", " << modes << " modes " << b;
   }
 }
+
+// The nodal model (every degree of freedom, propagator method) against the 18-mode basis
+// in hover. Measured: the labelled real parts agree to 2.7e-4, lag1-3 to 9e-5.
+TEST(NodalModelTest, MatchesALargeBasisInHover) { ExpectNodalMatchesBasis(0.0, 18); }
 
 // The same in forward flight, mu = 0.3 (docs/solvers.md, "Nodal model"; about 10 s CPU,
 // 42 s wall in the full suite at -j2 on the loaded 2-core machine),
 // against 24 modes: the 18-mode basis' lag3 is 2.0e-3 off (-0.00825) where 24 and 30
 // modes (the complete basis of the 30 degrees of freedom, equal to the nodal model to
 // 1e-10) give the nodal -0.00627. Measured: lag1-3, flap1-3, torsion1-2 within 4.4e-6.
-TEST(NodalModelTest, MatchesALargeBasisAtMu03) {
-  const AnalysisResult nodal = AnalyzeStiff({"solution.coordinates=nodal"}, 0.3);
-  const AnalysisResult ref = AnalyzeStiff({"solution.modes=24"}, 0.3);
-  ASSERT_TRUE(nodal.ok()) << nodal.failure;
-  ASSERT_TRUE(ref.ok()) << ref.failure;
-  for (const char* label :
-       {"lag1", "lag2", "lag3", "flap1", "flap2", "flap3", "torsion1", "torsion2"}) {
-    const double a = Zeta(nodal, label), b = Zeta(ref, label);
-    ASSERT_TRUE(std::isfinite(a) && std::isfinite(b)) << label;
-    EXPECT_NEAR(a, b, 2e-3) << label << ": nodal " << a << ", 24 modes " << b;
-  }
-}
+TEST(NodalModelTest, MatchesALargeBasisAtMu03) { ExpectNodalMatchesBasis(0.3, 24); }
 
 TEST(DefaultBasisTest, MatchesALargeBasisAtMu05) {
   const AnalysisResult def = AnalyzeStiff({});
