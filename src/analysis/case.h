@@ -54,6 +54,9 @@ struct TrimOptions {
   TrimType type = TrimType::kPropulsive;
   double tolerance = TrimSolverOptions{}.tolerance;  // on the residual of the trim equations
   int max_iterations = TrimSolverOptions{}.max_iterations;
+  // The response trims' (coupled, wind-tunnel, fixed) Jacobian updates; the rigid-blade
+  // and propulsive trims always evaluate theirs (cheap).
+  TrimJacobian jacobian = TrimJacobian::kBroyden;
 };
 
 enum class ModelType { kElasticBlade, kRigidFlap };

@@ -226,6 +226,7 @@ TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
   TrimSolverOptions options = TrimSolverOptionsFrom(c.trim);
   options.tolerance = std::max(options.tolerance, kResponseTrimTolerance);
   options.name = name;
+  options.jacobian = c.trim.jacobian;
   t = SolveTrim(equations, initial, options);
   if (!t.converged() && !equations.failure().empty())
     t.message += " (last failed evaluation: " + equations.failure() + ")";

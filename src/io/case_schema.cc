@@ -429,6 +429,15 @@ std::vector<CaseKey> MakeCaseKeys() {
       Row("trim.max_iterations", Member([](auto& c) -> auto& { return c.trim.max_iterations; }))
           .In(Closed(1, kMaxIterations))
           .Doc("trim iteration limit"),
+      Row("trim.jacobian",
+          EnumMember<TrimJacobian>([](auto& c) -> auto& { return c.trim.jacobian; },
+                                   {{"broyden", TrimJacobian::kBroyden},
+                                    {"newton", TrimJacobian::kNewton}}))
+          .Doc("the Jacobian of the response trims (`coupled`, `wind-tunnel`, `fixed`): "
+               "`\"broyden\"`: central differences (10 responses), then Broyden's rank-one "
+               "updates while their steps halve the residual; `\"newton\"`: central "
+               "differences at every step. The rigid-blade trims always evaluate theirs. "
+               "docs/theory.md, \"Trim types\""),
       // [controls]
       Row("controls.theta0_deg", Member([](auto& c) -> auto& { return c.controls.theta0_deg; }))
           .Unit("deg")

@@ -32,6 +32,17 @@ std::string TrimResult::FullReport() const {
   return s + BriefReport() + "\n";
 }
 
+namespace {
+
+// Broyden's (good) update: the least change of J with J s = y (Dennis & Schnabel 1983,
+// Eq. (8.1.4)).
+void BroydenUpdate(TrimMatrix* j, const TrimVector& s, const TrimVector& y) {
+  const double ss = s.squaredNorm();
+  if (ss > 0.0) *j += (y - *j * s) * s.transpose() / ss;
+}
+
+}  // namespace
+
 TrimResult SolveTrim(const TrimEquations& equations, const TrimVector& initial,
                      const TrimSolverOptions& options) {
   // The case layer validates trim.tolerance and trim.max_iterations before any work.
@@ -41,8 +52,16 @@ TrimResult SolveTrim(const TrimEquations& equations, const TrimVector& initial,
         Num(options.tolerance) + " and " + std::to_string(options.max_iterations));
   }
   TrimResult result;
+  const bool broyden = options.jacobian == TrimJacobian::kBroyden;
+  const std::string steps = broyden ? " Broyden steps" : " Newton steps";
+  auto residual = [&](const TrimVector& xv) {
+    ++result.residual_evaluations;
+    return equations.Residual(xv);
+  };
   TrimVector x = initial;
-  TrimVector r = equations.Residual(x);
+  TrimVector r = residual(x);
+  TrimMatrix j = TrimMatrix::Zero();
+  bool updated = false;  // j is a Broyden update (not yet evaluated at x)
   auto store = [&result](const TrimVector& xv, const TrimVector& rv) {
     result.set_x(xv);
     result.residuals = rv;
@@ -52,24 +71,45 @@ TrimResult SolveTrim(const TrimEquations& equations, const TrimVector& initial,
     if (!r.allFinite()) {
       result.SetFailed(TerminationReason::kNonFinite, options.name +
                                                           ": the residual is not finite after " +
-                                                          std::to_string(it) + " Newton steps");
+                                                          std::to_string(it) + steps);
       return result;
     }
     const double norm = r.cwiseAbs().maxCoeff();
     result.residual_history.push_back(norm);
     if (norm <= options.tolerance) {
-      result.SetConverged(options.name + " converged in " + std::to_string(it) +
-                          " Newton steps, max |R| = " + Num(norm));
+      result.SetConverged(options.name + " converged in " + std::to_string(it) + steps +
+                          (broyden ? " (" + std::to_string(result.jacobian_evaluations) +
+                                         " Jacobians)"
+                                   : std::string()) +
+                          ", max |R| = " + Num(norm));
       return result;
     }
     if (it >= options.max_iterations) {
       result.SetNotConverged(TerminationReason::kIterationLimit,
-                             options.name + " did not converge in " + std::to_string(it) +
-                                 " Newton steps: max |R| = " + Num(norm) + " > tolerance " +
+                             options.name + " did not converge in " + std::to_string(it) + steps +
+                                 ": max |R| = " + Num(norm) + " > tolerance " +
                                  Num(options.tolerance));
       return result;
     }
-    const TrimMatrix j = equations.Jacobian(x);
+    if (updated) {
+      // The updated Jacobian's full step, kept if it reduces |R|_2 by kBroydenDecrease.
+      updated = false;
+      Eigen::FullPivLU<TrimMatrix> lu(j);
+      if (lu.isInvertible()) {
+        const TrimVector s = lu.solve(-r);
+        const TrimVector rn = residual(x + s);
+        if (rn.allFinite() && rn.norm() <= kBroydenDecrease * r.norm()) {
+          BroydenUpdate(&j, s, rn - r);
+          updated = true;
+          x += s;
+          r = rn;
+          result.iterations = it + 1;
+          continue;
+        }
+      }
+    }
+    ++result.jacobian_evaluations;
+    j = equations.Jacobian(x);
     if (!j.allFinite()) {
       result.SetFailed(
           TerminationReason::kNonFinite,
@@ -86,10 +126,19 @@ TrimResult SolveTrim(const TrimEquations& equations, const TrimVector& initial,
     const TrimVector dx = lu.solve(-r);
     double step = 1.0;
     bool accepted = false;
+    int failed = 0;  // evaluations with a non-finite residual
     for (int k = 0; k <= 30; ++k, step *= 0.5) {
       const TrimVector xn = x + step * dx;
-      const TrimVector rn = equations.Residual(xn);
-      if (rn.allFinite() && rn.norm() < r.norm()) {
+      const TrimVector rn = residual(xn);
+      if (!rn.allFinite()) {
+        if (++failed == kTrimMaxFailedEvaluations) break;
+        continue;
+      }
+      if (rn.norm() < r.norm()) {
+        if (broyden) {
+          BroydenUpdate(&j, step * dx, rn - r);
+          updated = true;
+        }
         x = xn;
         r = rn;
         accepted = true;
@@ -102,7 +151,10 @@ TrimResult SolveTrim(const TrimEquations& equations, const TrimVector& initial,
       result.SetNotConverged(
           TerminationReason::kStalled,
           options.name + ": no step along the Newton direction reduces the residual at step " +
-              std::to_string(it) + " (max |R| = " + Num(norm) + ")");
+              std::to_string(it) + " (max |R| = " + Num(norm) +
+              (failed == kTrimMaxFailedEvaluations
+                   ? "; the evaluations failed down to step " + Num(step) + ")"
+                   : ")"));
       return result;
     }
   }
