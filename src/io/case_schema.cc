@@ -430,9 +430,9 @@ std::vector<CaseKey> MakeCaseKeys() {
           .In(Closed(1, kMaxIterations))
           .Doc("trim iteration limit"),
       Row("trim.jacobian",
-          EnumMember<TrimJacobian>([](auto& c) -> auto& { return c.trim.jacobian; },
-                                   {{"broyden", TrimJacobian::kBroyden},
-                                    {"newton", TrimJacobian::kNewton}}))
+          EnumMember<TrimJacobian>(
+              [](auto& c) -> auto& { return c.trim.jacobian; },
+              {{"broyden", TrimJacobian::kBroyden}, {"newton", TrimJacobian::kNewton}}))
           .Doc("the Jacobian of the response trims (`coupled`, `wind-tunnel`, `fixed`): "
                "`\"broyden\"`: central differences (10 responses), then Broyden's rank-one "
                "updates while their steps halve the residual; `\"newton\"`: central "

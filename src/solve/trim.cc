@@ -53,7 +53,7 @@ TrimResult SolveTrim(const TrimEquations& equations, const TrimVector& initial,
   }
   TrimResult result;
   const bool broyden = options.jacobian == TrimJacobian::kBroyden;
-  const std::string steps = broyden ? " Broyden steps" : " Newton steps";
+  const std::string steps = " Newton steps";
   auto residual = [&](const TrimVector& xv) {
     ++result.residual_evaluations;
     return equations.Residual(xv);
@@ -69,19 +69,19 @@ TrimResult SolveTrim(const TrimEquations& equations, const TrimVector& initial,
   for (int it = 0;; ++it) {
     store(x, r);
     if (!r.allFinite()) {
-      result.SetFailed(TerminationReason::kNonFinite, options.name +
-                                                          ": the residual is not finite after " +
-                                                          std::to_string(it) + steps);
+      result.SetFailed(
+          TerminationReason::kNonFinite,
+          options.name + ": the residual is not finite after " + std::to_string(it) + steps);
       return result;
     }
     const double norm = r.cwiseAbs().maxCoeff();
     result.residual_history.push_back(norm);
     if (norm <= options.tolerance) {
-      result.SetConverged(options.name + " converged in " + std::to_string(it) + steps +
-                          (broyden ? " (" + std::to_string(result.jacobian_evaluations) +
-                                         " Jacobians)"
-                                   : std::string()) +
-                          ", max |R| = " + Num(norm));
+      result.SetConverged(
+          options.name + " converged in " + std::to_string(it) + steps +
+          (broyden ? " (Broyden, " + std::to_string(result.jacobian_evaluations) + " Jacobians)"
+                   : std::string()) +
+          ", max |R| = " + Num(norm));
       return result;
     }
     if (it >= options.max_iterations) {

@@ -32,11 +32,21 @@ TEST(CoupledTrimTest, StiffInplaneBladeMeetsTheTargetsWithItsOwnHubLoads) {
   EXPECT_GE(r.trim.residual_history.size(), 2u);
 }
 
-}  // namespace
-}  // namespace rotoraero
-
-namespace rotoraero {
-namespace {
+// A response that fails to converge (here: 2 quasilinearization iterations allowed) stops
+// the trim at once, with the failed evaluation named in the message.
+TEST(CoupledTrimTest, FailedEvaluationIsNamed) {
+  const Case c =
+      LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml",
+               {"trim.type=coupled", "solution.modes=6", "solution.ql_max_iterations=2"});
+  const Structure s = BuildStructure(c);
+  const AnalysisResult r = Analyze(c, s, 0.3);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.trim.reason, TerminationReason::kNonFinite);
+  EXPECT_EQ(r.trim.residual_evaluations, 1);
+  EXPECT_NE(r.trim.message.find("(last failed evaluation: the periodic response at theta0 "),
+            std::string::npos)
+      << r.trim.message;
+}
 
 // Wind-tunnel trim of the elastic blade: the target thrust and no first harmonics of the
 // tip flap, at the given shaft angle.

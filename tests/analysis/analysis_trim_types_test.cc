@@ -163,6 +163,36 @@ TEST(TrimTypesTest, ResponseTrimMessagesNameTheTrimOnce) {
   EXPECT_EQ(r.failure.find("trim: trim"), std::string::npos) << r.failure;
 }
 
+// trim.jacobian: Broyden's updates (the default) meet the same tolerance as full Newton
+// with fewer central-difference Jacobians (10 responses each) and fewer responses; the
+// two end within the trim tolerance of each other.
+TEST(TrimTypesTest, BroydenCoupledTrimNeedsFewerResponsesThanNewton) {
+  const AnalysisResult b =
+      AnalyzeRigidFlap(LoadCase(CasePath("rigid-flap"), {"trim.type=coupled"}), 0.35);
+  const AnalysisResult n = AnalyzeRigidFlap(
+      LoadCase(CasePath("rigid-flap"), {"trim.type=coupled", "trim.jacobian=newton"}), 0.35);
+  ASSERT_TRUE(b.ok()) << b.failure;
+  ASSERT_TRUE(n.ok()) << n.failure;
+  EXPECT_LE(b.trim.residual_history.back(), 1e-9);
+  EXPECT_LE(n.trim.residual_history.back(), 1e-9);
+  EXPECT_EQ(n.trim.jacobian_evaluations, n.trim.iterations);
+  EXPECT_LT(b.trim.jacobian_evaluations, n.trim.jacobian_evaluations);
+  EXPECT_LT(b.trim.residual_evaluations + 10 * b.trim.jacobian_evaluations,
+            n.trim.residual_evaluations + 10 * n.trim.jacobian_evaluations);
+  EXPECT_LT((b.trim.x() - n.trim.x()).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+TEST(TrimTypesTest, TrimJacobianIsValidated) {
+  try {
+    LoadCase(CasePath("rigid-flap"), {"trim.jacobian=secant"});
+    ADD_FAILURE() << "accepted trim.jacobian=secant";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("trim.jacobian"), std::string::npos) << m;
+    EXPECT_NE(m.find("broyden"), std::string::npos) << m;
+  }
+}
+
 void ExpectKeyError(const std::string& name, const std::vector<std::string>& sets,
                     const std::string& key) {
   try {
