@@ -42,10 +42,11 @@ constexpr double kResponseTrimTolerance = 1e-9;
 
 // The trim equations of the analysed model's periodic response (docs/theory.md, "Trim
 // types", Eqs. (A25)-(A27)): residual rows from one evaluation at x, warm-started from
-// the last good one; Newton with central differences in the unknowns not `pinned` (a
-// pinned unknown has the row x_j - given_j: its column is e_j, its step zero). An
-// evaluation whose response does not converge gives a non-finite residual (the step is
-// halved, or the trim fails with its residual history).
+// the last good one; the Jacobian by central differences in the unknowns not `pinned` (a
+// pinned unknown has the row x_j - given_j: its column is e_j, its step zero), updated
+// by Broyden's formula between evaluations with trim.jacobian = "broyden". An evaluation
+// whose response does not converge gives a non-finite residual (the step is halved, or
+// the trim fails with its residual history).
 class ResponseTrimEquations : public TrimEquations {
  public:
   using Rows = std::function<TrimVector(const TrimVector& x, const CoupledEvaluation& e)>;

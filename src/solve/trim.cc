@@ -34,8 +34,8 @@ std::string TrimResult::FullReport() const {
 
 namespace {
 
-// Broyden's (good) update: the least change of J with J s = y (Dennis & Schnabel 1983,
-// Eq. (8.1.4)).
+// Broyden's (good) update: the least change of J with J s = y (Broyden 1965;
+// Dennis & Schnabel 1983, Ch. 8).
 void BroydenUpdate(TrimMatrix* j, const TrimVector& s, const TrimVector& y) {
   const double ss = s.squaredNorm();
   if (ss > 0.0) *j += (y - *j * s) * s.transpose() / ss;

@@ -61,7 +61,7 @@ struct TrimResult : SolverSummary {
 // kTrimMaxFailedEvaluations non-finite residuals (failed evaluations, e.g. a response
 // that does not converge). With TrimJacobian::kBroyden, J is the previous one with
 // Broyden's (good) update J += (y - J s) s^T / (s^T s) (s the step, y the change in R;
-// Broyden 1965, Dennis & Schnabel 1983, Sec. 8.1); its full step is taken when it reduces
+// Broyden 1965; Dennis & Schnabel 1983, Ch. 8); its full step is taken when it reduces
 // |R|_2 by kBroydenDecrease, else J is evaluated afresh at x and the step searched as
 // Newton's. Never throws for non-convergence: see termination, reason; throws UsageError
 // for invalid options.

@@ -10,11 +10,11 @@
 namespace rotoraero {
 namespace {
 
-// Two textbook pairs and a cubic, counted:
-//   R1 = x1 + x2 - 3, R2 = x1^2 + x2^2 - 9: from (1, 5) to the root (0, 3) (Dennis &
-//     Schnabel 1983, Example 8.1.3, Broyden's method);
-//   R3 = x3^2 + x4^2 - 2, R4 = exp(x3 - 1) + x4^3 - 2: root (1, 1) (ibid., Example 5.1.2);
-//   R5 = x5^3 + x5 - 2: root 1 (the only real one).
+// Two nonlinear pairs and a cubic with analytic roots, counted:
+//   R1 = x1 + x2 - 3, R2 = x1^2 + x2^2 - 9 (a line through a circle): roots (0, 3) and
+//     (3, 0), from (1, 5) the first;
+//   R3 = x3^2 + x4^2 - 2, R4 = exp(x3 - 1) + x4^3 - 2: root (1, 1), from (1.5, 1.5);
+//   R5 = x5^3 + x5 - 2 = (x5 - 1)(x5^2 + x5 + 2): the only real root 1.
 // The Jacobian is the default central differences (10 residuals), as for the response trims.
 class Textbook : public TrimEquations {
  public:
