@@ -40,6 +40,64 @@ M Magnus(const M& A1, const M& A2, double h) {
   return omega;
 }
 
+// Balancing (Parlett & Reinsch, Numer. Math. 13, 1969; LAPACK dgebal's scaling without
+// its permutations): powers of two d_i such that D A D^-1 (D = diag(d)) has off-diagonal
+// row and column 1-norms of comparable size. For A ~ h [[0, I], [-K, -C]] in modal or
+// nodal coordinates |A|_1 ~ omega_max^2 h, |D A D^-1|_1 ~ omega_max h: the scaling and
+// squaring exponential (Higham, SIAM J. Matrix Anal. Appl. 26, 2005) then needs a lower
+// Pade degree and fewer squarings. Powers of two make D A D^-1 and D^-1 E D exact.
+template <class M>
+Eigen::VectorXd BalancingScales(const M& a) {
+  const int n = static_cast<int>(a.rows());
+  Eigen::MatrixXd A = a.cwiseAbs();
+  Eigen::VectorXd d = Eigen::VectorXd::Ones(n);
+  for (int sweep = 0; sweep < 100; ++sweep) {
+    bool changed = false;
+    for (int i = 0; i < n; ++i) {
+      const double c = A.col(i).sum() - A(i, i), r = A.row(i).sum() - A(i, i);
+      if (c == 0.0 || r == 0.0) continue;
+      double f = 1.0, cf = c;
+      while (cf < r / 2.0) {
+        f *= 2.0;
+        cf *= 4.0;
+      }
+      while (cf >= 2.0 * r) {
+        f /= 2.0;
+        cf /= 4.0;
+      }
+      // Column i times f, row i divided by f, if that lowers their sum by 5 % (dgebal).
+      if ((c * f + r / f) >= 0.95 * (c + r)) continue;
+      changed = true;
+      d(i) /= f;
+      A.col(i) *= f;
+      A.row(i) /= f;
+    }
+    if (!changed) break;
+  }
+  return d;
+}
+
+// D Omega D^-1 (or its inverse D^-1 E D) elementwise, exact for powers of two.
+template <class M>
+void Similarity(const Eigen::VectorXd& d, M* a, bool inverse) {
+  const int n = static_cast<int>(d.size());
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) (*a)(i, j) *= inverse ? d(j) / d(i) : d(i) / d(j);
+}
+
+// The scales of BalancingScales(omega), or empty if they do not lower |omega|_1 by a
+// factor of 2 at least (few-state or already balanced systems: plain exponential).
+template <class M>
+Eigen::VectorXd UsefulBalancing(const M& omega) {
+  Eigen::VectorXd d = BalancingScales(omega);
+  M balanced = omega;
+  Similarity(d, &balanced, false);
+  const double before = omega.cwiseAbs().colwise().sum().maxCoeff();
+  const double after = balanced.cwiseAbs().colwise().sum().maxCoeff();
+  if (!(after < 0.5 * before)) d.resize(0);
+  return d;
+}
+
 // ComputePropagators with N x N work matrices.
 template <int N>
 Propagators PropagatorsOfSize(const LinearFunction& Bf, int n, int intervals, bool forced) {
@@ -56,6 +114,8 @@ Propagators PropagatorsOfSize(const LinearFunction& Bf, int n, int intervals, bo
   V w1(n), w2(n);
   Augmented e(n + 1, n + 1);
   Augmented augmented = Augmented::Zero(n + 1, n + 1);
+  Eigen::VectorXd d;  // balancing scales from the first interval (empty: none)
+  M omega(n, n), exp_omega(n, n);
   for (int k = 0; k < intervals; ++k) {
     double psi1, psi2;
     GaussPoints(k, intervals, &psi1, &psi2);
@@ -63,20 +123,40 @@ Propagators PropagatorsOfSize(const LinearFunction& Bf, int n, int intervals, bo
     Bf(psi2, &B2, forced ? &f2 : nullptr);
     A1 = B1;
     A2 = B2;
+    omega = Magnus(A1, A2, h);
+    if (k == 0) d = UsefulBalancing(omega);
+    if (d.size() > 0) Similarity(d, &omega, false);
     if (!forced) {
-      p.E[k] = Magnus(A1, A2, h).exp();
+      exp_omega = omega.exp();
+      if (d.size() > 0) Similarity(d, &exp_omega, true);
+      p.E[k] = exp_omega;
       continue;
     }
     w1 = f1;
     w2 = f2;
     // y = [q; 1], y' = [[B, f], [0, 0]] y: the same Magnus step (Eq. P2); its exponent's
     // last column is h/2 (f1 + f2) + sqrt(3)/12 h^2 (A2 f1 - A1 f2).
-    augmented.topLeftCorner(n, n) = Magnus(A1, A2, h);
-    augmented.topRightCorner(n, 1) =
-        0.5 * h * (w1 + w2) + std::sqrt(3.0) / 12.0 * h * h * (A2 * w1 - A1 * w2);
+    V w = 0.5 * h * (w1 + w2) + std::sqrt(3.0) / 12.0 * h * h * (A2 * w1 - A1 * w2);
+    // Balanced: D w, and the last coordinate scaled by a power of two s so that the last
+    // column adds nothing to |.|_1 (the exponential is linear in that column).
+    double s = 1.0;
+    if (d.size() > 0) {
+      w.array() *= d.array();
+      const double column = w.cwiseAbs().sum();
+      const double norm = omega.cwiseAbs().colwise().sum().maxCoeff();
+      if (column > norm && norm > 0.0) s = std::exp2(std::ceil(std::log2(column / norm)));
+    }
+    augmented.topLeftCorner(n, n) = omega;
+    augmented.topRightCorner(n, 1) = w / s;
     e = augmented.exp();
-    p.E[k] = e.topLeftCorner(n, n);
-    p.g[k] = e.topRightCorner(n, 1);
+    exp_omega = e.topLeftCorner(n, n);
+    w = e.topRightCorner(n, 1) * s;
+    if (d.size() > 0) {
+      Similarity(d, &exp_omega, true);
+      w.array() /= d.array();
+    }
+    p.E[k] = exp_omega;
+    p.g[k] = w;
   }
   return p;
 }
@@ -91,7 +171,13 @@ Eigen::MatrixXd MagnusPropagator(const Eigen::MatrixXd& A1, const Eigen::MatrixX
   return WithSize(static_cast<int>(A1.rows()), [&](auto size) -> Eigen::MatrixXd {
     using M = Eigen::Matrix<double, decltype(size)::value, decltype(size)::value>;
     const M a1 = A1, a2 = A2;
-    return Magnus(a1, a2, h).exp();
+    M omega = Magnus(a1, a2, h);
+    const Eigen::VectorXd d = UsefulBalancing(omega);
+    if (d.size() == 0) return omega.exp();
+    Similarity(d, &omega, false);
+    M e = omega.exp();
+    Similarity(d, &e, true);
+    return e;
   });
 }
 
