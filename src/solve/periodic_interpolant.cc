@@ -58,41 +58,60 @@ PeriodicInterpolant::PeriodicInterpolant(const Eigen::MatrixXd& samples)
   }
 }
 
+namespace {
+
+// [cos(k psi); sin(k psi)], k = 0..k_max, into t (2 (k_max + 1) entries) by angle
+// addition: serially up to kChains, then kChains independent recurrences from (cos, sin)
+// of kChains psi (no latency-bound chain through all k).
+void Harmonics(double psi, int k_max, double* t) {
+  double* c = t;
+  double* s = t + k_max + 1;
+  const double c1 = std::cos(psi), s1 = std::sin(psi);
+  constexpr int kChains = 8;
+  double ck = 1.0, sk = 0.0;
+  c[0] = ck;
+  s[0] = sk;
+  for (int k = 1; k <= std::min(k_max, kChains); ++k) {
+    const double next = ck * c1 - sk * s1;
+    sk = sk * c1 + ck * s1;
+    ck = next;
+    c[k] = ck;
+    s[k] = sk;
+  }
+  for (int k = kChains + 1; k <= k_max; ++k) {
+    c[k] = c[k - kChains] * ck - s[k - kChains] * sk;
+    s[k] = s[k - kChains] * ck + c[k - kChains] * sk;
+  }
+}
+
+}  // namespace
+
 void PeriodicInterpolant::Evaluate(double psi, Eigen::VectorXd* x, Eigen::VectorXd* xdot) const {
   ROTORAERO_ASSERT(n_ > 0);
   const int k_max = static_cast<int>(coefficients_.cols()) / 2 - 1;
   // Work vectors kept per thread: Evaluate is called at every Gauss point.
   thread_local Eigen::VectorXd t, dt;  // [cos(k psi); sin(k psi)], its derivative
   t.resize(2 * (k_max + 1));
-  auto c = t.head(k_max + 1);
-  auto s = t.tail(k_max + 1);
-  const double c1 = std::cos(psi), s1 = std::sin(psi);
-  // Angle addition: serially up to kChains, then kChains independent recurrences
-  // from (cos, sin) of kChains psi (no latency-bound chain through all k).
-  constexpr int kChains = 8;
-  double ck = 1.0, sk = 0.0;
-  c(0) = ck;
-  s(0) = sk;
-  for (int k = 1; k <= std::min(k_max, kChains); ++k) {
-    const double next = ck * c1 - sk * s1;
-    sk = sk * c1 + ck * s1;
-    ck = next;
-    c(k) = ck;
-    s(k) = sk;
-  }
-  for (int k = kChains + 1; k <= k_max; ++k) {
-    c(k) = c(k - kChains) * ck - s(k - kChains) * sk;
-    s(k) = s(k - kChains) * ck + c(k - kChains) * sk;
-  }
+  Harmonics(psi, k_max, t.data());
   if (x) x->noalias() = coefficients_ * t;
   if (xdot) {
     dt.resize(t.size());
     for (int k = 0; k <= k_max; ++k) {
-      dt(k) = -k * s(k);
-      dt(k_max + 1 + k) = k * c(k);
+      dt(k) = -k * t(k_max + 1 + k);
+      dt(k_max + 1 + k) = k * t(k);
     }
     xdot->noalias() = coefficients_ * dt;
   }
+}
+
+void PeriodicInterpolant::EvaluateMany(const std::vector<double>& psi, Eigen::MatrixXd* x) const {
+  ROTORAERO_ASSERT(n_ > 0);
+  const int k_max = static_cast<int>(coefficients_.cols()) / 2 - 1;
+  thread_local Eigen::MatrixXd t;
+  t.resize(2 * (k_max + 1), static_cast<Eigen::Index>(psi.size()));
+  for (std::size_t j = 0; j < psi.size(); ++j) Harmonics(psi[j], k_max, t.col(j).data());
+  x->resize(coefficients_.rows(), t.cols());
+  x->noalias() = coefficients_ * t;
 }
 
 }  // namespace rotoraero

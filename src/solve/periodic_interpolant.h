@@ -31,6 +31,8 @@ class PeriodicInterpolant {
   int dimension() const { return static_cast<int>(coefficients_.rows()); }
   // Value and derivative at psi (any real psi); either may be null.
   void Evaluate(double psi, Eigen::VectorXd* x, Eigen::VectorXd* xdot) const;
+  // Values at many azimuths: column j of *x is the value at psi[j] (one matrix product).
+  void EvaluateMany(const std::vector<double>& psi, Eigen::MatrixXd* x) const;
   // The stored sample j.
   Eigen::VectorXd Sample(int j) const { return samples_.col(j); }
   const Eigen::MatrixXd& sample_matrix() const { return samples_; }

@@ -100,7 +100,7 @@ Eigen::VectorXd UsefulBalancing(const M& omega) {
 
 // ComputePropagators with N x N work matrices.
 template <int N>
-Propagators PropagatorsOfSize(const LinearFunction& Bf, int n, int intervals, bool forced) {
+Propagators PropagatorsOfSize(const LinearSamples& Bf, int n, int intervals, bool forced) {
   using M = Eigen::Matrix<double, N, N>;
   using Augmented = Eigen::Matrix<double, kPlusOne<N>, kPlusOne<N>>;
   using V = Eigen::Matrix<double, N, 1>;
@@ -108,8 +108,8 @@ Propagators PropagatorsOfSize(const LinearFunction& Bf, int n, int intervals, bo
   Propagators p;
   p.E.resize(intervals);
   if (forced) p.g.resize(intervals);
-  Eigen::MatrixXd B1(n, n), B2(n, n);
-  Eigen::VectorXd f1(n), f2(n);
+  std::vector<double> psi;
+  Eigen::MatrixXd entries;  // B and f at the Gauss points of one block of intervals
   M A1(n, n), A2(n, n);
   V w1(n), w2(n);
   Augmented e(n + 1, n + 1);
@@ -117,12 +117,21 @@ Propagators PropagatorsOfSize(const LinearFunction& Bf, int n, int intervals, bo
   Eigen::VectorXd d;  // balancing scales from the first interval (empty: none)
   M omega(n, n), exp_omega(n, n);
   for (int k = 0; k < intervals; ++k) {
-    double psi1, psi2;
-    GaussPoints(k, intervals, &psi1, &psi2);
-    Bf(psi1, &B1, forced ? &f1 : nullptr);
-    Bf(psi2, &B2, forced ? &f2 : nullptr);
-    A1 = B1;
-    A2 = B2;
+    const int i = k % kGaussBlock;
+    if (i == 0) {
+      psi.resize(2 * std::min(kGaussBlock, intervals - k));
+      for (std::size_t j = 0; j < psi.size() / 2; ++j)
+        GaussPoints(k + static_cast<int>(j), intervals, &psi[2 * j], &psi[2 * j + 1]);
+      Bf(psi, &entries);
+      ROTORAERO_ASSERT(entries.rows() == n * n + n &&
+                       entries.cols() == static_cast<Eigen::Index>(psi.size()));
+    }
+    A1 = Eigen::Map<const Eigen::MatrixXd>(entries.col(2 * i).data(), n, n);
+    A2 = Eigen::Map<const Eigen::MatrixXd>(entries.col(2 * i + 1).data(), n, n);
+    if (forced) {
+      w1 = entries.col(2 * i).tail(n);
+      w2 = entries.col(2 * i + 1).tail(n);
+    }
     omega = Magnus(A1, A2, h);
     if (k == 0) d = UsefulBalancing(omega);
     if (d.size() > 0) Similarity(d, &omega, false);
@@ -132,8 +141,6 @@ Propagators PropagatorsOfSize(const LinearFunction& Bf, int n, int intervals, bo
       p.E[k] = exp_omega;
       continue;
     }
-    w1 = f1;
-    w2 = f2;
     // y = [q; 1], y' = [[B, f], [0, 0]] y: the same Magnus step (Eq. P2); its exponent's
     // last column is h/2 (f1 + f2) + sqrt(3)/12 h^2 (A2 f1 - A1 f2).
     V w = 0.5 * h * (w1 + w2) + std::sqrt(3.0) / 12.0 * h * h * (A2 * w1 - A1 * w2);
@@ -205,11 +212,28 @@ std::vector<Eigen::VectorXd> Propagators::March(const Eigen::VectorXd& q0) const
   return q;
 }
 
-Propagators ComputePropagators(const LinearFunction& Bf, int n, int intervals, bool forced) {
+Propagators ComputePropagators(const LinearSamples& Bf, int n, int intervals, bool forced) {
   ROTORAERO_ASSERT(n > 0 && intervals > 0);
   return WithSize(n, [&](auto size) {
     return PropagatorsOfSize<decltype(size)::value>(Bf, n, intervals, forced);
   });
+}
+
+Propagators ComputePropagators(const LinearFunction& Bf, int n, int intervals, bool forced) {
+  Eigen::MatrixXd B(n, n);
+  Eigen::VectorXd f(n);
+  const LinearSamples samples = [&](const std::vector<double>& psi, Eigen::MatrixXd* entries) {
+    entries->resize(n * n + n, static_cast<Eigen::Index>(psi.size()));
+    for (std::size_t j = 0; j < psi.size(); ++j) {
+      Bf(psi[j], &B, forced ? &f : nullptr);
+      entries->col(j).head(n * n) = Eigen::Map<const Eigen::VectorXd>(B.data(), n * n);
+      if (forced)
+        entries->col(j).tail(n) = f;
+      else
+        entries->col(j).tail(n).setZero();
+    }
+  };
+  return ComputePropagators(samples, n, intervals, forced);
 }
 
 FloquetResult MagnusFloquet(const MatrixFunction& B, int n, int intervals) {

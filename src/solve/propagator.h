@@ -40,8 +40,15 @@ struct Propagators {
   std::vector<Eigen::VectorXd> March(const Eigen::VectorXd& q0) const;
 };
 
+// B and f at many azimuths at once: column j of *entries is [vec(B(psi_j)); f(psi_j)]
+// (B column-major, n^2 + n rows; the f rows are ignored for a homogeneous problem).
+using LinearSamples = std::function<void(const std::vector<double>& psi, Eigen::MatrixXd* entries)>;
+
 // The K propagators (and particular increments if `forced`) of q' = B q + f, q of size n.
+// B and f are asked for at the Gauss points of kGaussBlock intervals at a time.
+Propagators ComputePropagators(const LinearSamples& Bf, int n, int intervals, bool forced);
 Propagators ComputePropagators(const LinearFunction& Bf, int n, int intervals, bool forced);
+inline constexpr int kGaussBlock = 32;
 
 // Floquet analysis from K Magnus propagators: the transition matrix, its exponents
 // (with `trusted`, see floquet.h), rhs_evaluations = 2 K evaluations of B, steps = K.

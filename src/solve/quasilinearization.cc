@@ -94,6 +94,17 @@ class Linearization {
     *f = entries_.tail(n_);
   }
 
+  // Column j of *entries is [vec(B); f] at psi[j]: from the table in one product.
+  void EvaluateMany(const std::vector<double>& psi, Eigen::MatrixXd* entries) {
+    if (!table_.empty()) return table_.EvaluateMany(psi, entries);
+    entries->resize(n_ * n_ + n_, static_cast<Eigen::Index>(psi.size()));
+    for (std::size_t j = 0; j < psi.size(); ++j) {
+      Direct(psi[j], &B_, &f_);
+      entries->col(j).head(n_ * n_) = Eigen::Map<const Eigen::VectorXd>(B_.data(), n_ * n_);
+      entries->col(j).tail(n_) = f_;
+    }
+  }
+
   long evaluations() const { return evaluations_; }
 
   // B at equally spaced azimuths: the table, or `samples` direct evaluations.
@@ -140,6 +151,8 @@ class Linearization {
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   PeriodicInterpolant table_;
   Eigen::VectorXd entries_;
+  Eigen::MatrixXd B_;  // work of EvaluateMany with samples = 0
+  Eigen::VectorXd f_;
 };
 
 // max_psi |a - b|_inf / (max_psi |a|_inf + floor), over a's samples (b = 0 if empty).
@@ -219,7 +232,7 @@ struct PropagatorSolution {
   std::vector<Eigen::VectorXd> q;  // q(2 pi k / K), k = 0..K
 };
 
-PropagatorSolution SolveByPropagators(const LinearFunction& Bf, int n, int intervals,
+PropagatorSolution SolveByPropagators(const LinearSamples& Bf, int n, int intervals,
                                       double accuracy) {
   PropagatorSolution out;
   const Propagators p = ComputePropagators(Bf, n, intervals, true);
@@ -299,9 +312,8 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
     FloquetResult floquet;
     Eigen::MatrixXd samples(n, stored);
     if (options.method == SolutionMethod::kPropagator) {
-      const LinearFunction Bf = [&](double psi, Eigen::MatrixXd* B, Eigen::VectorXd* f) {
-        Eigen::VectorXd unused;
-        linear.Evaluate(psi, B, f ? f : &unused);
+      const LinearSamples Bf = [&](const std::vector<double>& psi, Eigen::MatrixXd* entries) {
+        linear.EvaluateMany(psi, entries);
       };
       auto solve = [&](int K) {
         it.steps += K;
