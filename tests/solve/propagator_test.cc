@@ -139,6 +139,109 @@ TEST(PropagatorTest, HeavilyDampedMultipliersBelowRoundOffAreNotTrusted) {
   EXPECT_EQ(trusted, 2);
 }
 
+// Stiff "nodal-like" test system: undamped oscillators of frequencies w_i (up to 800, as
+// the nodal blade's highest modes) in coordinates x = T eta, T a fixed non-orthogonal
+// mixing; state [x; x'], B = [[0, I], [-T W^2 T^-1, 0]]. Its exponential is analytic:
+// exp(t B) = diag(T, T) R(t) diag(T^-1, T^-1), R the rotations of [eta_i; eta_i'].
+struct StiffOscillators {
+  Eigen::VectorXd w;
+  Eigen::MatrixXd T, B;
+  explicit StiffOscillators(int m) : w(m), T(m, m) {
+    for (int i = 0; i < m; ++i)
+      w(i) = std::pow(800.0, m == 1 ? 1.0 : static_cast<double>(i) / (m - 1));
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < m; ++j)
+        T(i, j) = (i == j ? 2.0 : 0.0) + 0.3 * std::cos(1.7 * i + 0.9 * j);
+    const Eigen::MatrixXd K = T * w.cwiseAbs2().asDiagonal() * T.inverse();
+    B = Eigen::MatrixXd::Zero(2 * m, 2 * m);
+    B.topRightCorner(m, m).setIdentity();
+    B.bottomLeftCorner(m, m) = -K;
+  }
+  Eigen::MatrixXd Exp(double t) const {
+    const int m = static_cast<int>(w.size());
+    Eigen::MatrixXd R = Eigen::MatrixXd::Zero(2 * m, 2 * m),
+                    S = Eigen::MatrixXd::Zero(2 * m, 2 * m);
+    for (int i = 0; i < m; ++i) {
+      R(i, i) = R(m + i, m + i) = std::cos(w(i) * t);
+      R(i, m + i) = std::sin(w(i) * t) / w(i);
+      R(m + i, i) = -w(i) * std::sin(w(i) * t);
+    }
+    S.topLeftCorner(m, m) = S.bottomRightCorner(m, m) = T;
+    return S * R * S.inverse();
+  }
+};
+
+// The error of E against the exact exponential, each entry relative to the size of its
+// row and column scales (|x| ~ 1, |x'| ~ w): max |E - exact|_ij / (|exact| in that scaling).
+double ScaledError(const Eigen::MatrixXd& E, const Eigen::MatrixXd& exact, double w_max) {
+  const int m = static_cast<int>(E.rows()) / 2;
+  Eigen::VectorXd s = Eigen::VectorXd::Ones(2 * m);
+  s.tail(m).setConstant(w_max);
+  const Eigen::MatrixXd scaled = s.cwiseInverse().asDiagonal() * (E - exact) * s.asDiagonal();
+  const Eigen::MatrixXd ref = s.cwiseInverse().asDiagonal() * exact * s.asDiagonal();
+  return scaled.cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff();
+}
+
+TEST(PropagatorTest, BalancedExponentialOfAStiffSystemIsTheAnalyticOne) {
+  for (int m : {1, 6}) {  // 2 states (fixed-size path) and 12 (dynamic)
+    const StiffOscillators sys(m);
+    for (double h : {2.0 * kPi / 1024, 2.0 * kPi / 64}) {  // w_max h = 4.9 and 79
+      const Eigen::MatrixXd exact = sys.Exp(h);
+      const Eigen::MatrixXd plain = (h * sys.B).exp();
+      const Eigen::MatrixXd balanced = MagnusPropagator(sys.B, sys.B, h);
+      const double e_plain = ScaledError(plain, exact, 800.0);
+      const double e_balanced = ScaledError(balanced, exact, 800.0);
+      // Measured (scaled errors): balanced 3e-16 to 5e-15; plain 2e-12 to 2.6e-10, the
+      // worst for one oscillator at h = 2 pi / 64 (|h B|_1 = 6.3e4: Pade 13 after 14
+      // squarings, which amplify its round-off).
+      EXPECT_LT(e_balanced, 1e-13) << m << " " << h;
+      EXPECT_LE(e_balanced, e_plain) << m << " " << h;
+    }
+  }
+}
+
+TEST(PropagatorTest, BalancedAugmentedExponentialGivesTheExactParticularSolution) {
+  // Constant B and f: E = exp(h B), g = B^-1 (E - I) f (Eq. P2 exact for constant B);
+  // K = 40 is not a multiple of the block of Gauss points (kGaussBlock).
+  const StiffOscillators sys(6);
+  const int n = 12, K = 40;
+  Eigen::VectorXd c(n);
+  for (int i = 0; i < n; ++i) c(i) = std::sin(1.0 + i) * (i < 6 ? 1.0 : 1e4);
+  const Propagators p = ComputePropagators(
+      [&](double, Eigen::MatrixXd* B, Eigen::VectorXd* f) {
+        *B = sys.B;
+        if (f) *f = c;
+      },
+      n, K, true);
+  ASSERT_EQ(p.intervals(), K);
+  const double h = 2.0 * kPi / K;
+  const Eigen::MatrixXd E = sys.Exp(h);
+  const Eigen::VectorXd g = sys.B.lu().solve((E - Eigen::MatrixXd::Identity(n, n)) * c);
+  for (int k = 0; k < K; ++k) {
+    EXPECT_LT(ScaledError(p.E[k], E, 800.0), 1e-12) << k;
+    Eigen::VectorXd s = Eigen::VectorXd::Ones(n);
+    s.tail(6).setConstant(800.0);
+    EXPECT_LT((s.cwiseInverse().asDiagonal() * (p.g[k] - g)).lpNorm<Eigen::Infinity>() /
+                  (s.cwiseInverse().asDiagonal() * g).lpNorm<Eigen::Infinity>(),
+              1e-11)
+        << k;
+  }
+  // The same from the bulk interface (B and f of the Gauss points in one call).
+  const Propagators bulk = ComputePropagators(
+      [&](const std::vector<double>& psi, Eigen::MatrixXd* entries) {
+        entries->resize(n * n + n, static_cast<Eigen::Index>(psi.size()));
+        for (Eigen::Index j = 0; j < entries->cols(); ++j) {
+          entries->col(j).head(n * n) = Eigen::Map<const Eigen::VectorXd>(sys.B.data(), n * n);
+          entries->col(j).tail(n) = c;
+        }
+      },
+      n, K, true);
+  for (int k = 0; k < K; ++k) {
+    EXPECT_EQ(bulk.E[k], p.E[k]);
+    EXPECT_EQ(bulk.g[k], p.g[k]);
+  }
+}
+
 QuasilinearizationOptions PropagatorOptions() {
   QuasilinearizationOptions o;
   o.method = SolutionMethod::kPropagator;
