@@ -1,6 +1,7 @@
 // The coupled trim of the elastic blade (trim.type = "coupled"): the reported periodic
 // response's own mean hub loads meet the propulsive-trim targets (the acceptance,
-// with the paper's six modes to keep the cost down: ~10 s, far more sanitized).
+// with the paper's six modes to keep the cost down: 3.2 s Release at load 6, far more
+// sanitized).
 // ctest-labels: slow
 #include <gtest/gtest.h>
 
