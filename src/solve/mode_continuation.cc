@@ -20,7 +20,8 @@ namespace {
 
 using Complex = std::complex<double>;
 
-constexpr double kMacWeight = 0.1;  // eigenvector term of the matching cost
+constexpr double kMacWeight = 0.1;       // eigenvector term of the matching cost
+constexpr double kLongStepMargin = 0.8;  // of the limits, for the retry of a long step
 
 // One eigenvalue followed along the homotopy.
 struct Track {
@@ -56,6 +57,7 @@ double Distance(Complex a, Complex b, bool multiplier) {
 struct Matching {
   std::vector<int> column;  // of each track
   double ratio = 0.0;
+  double motion = 0.0;         // largest distance of a track to its match
   int worst = -1, rival = -1;  // tracks of the worst ratio
 };
 
@@ -81,7 +83,10 @@ Matching Match(const std::vector<Track>& tracks, const Spectrum& next, bool mult
     taken[j] = true;
   }
   std::vector<int> owner(n);
-  for (int i = 0; i < n; ++i) owner[m.column[i]] = i;
+  for (int i = 0; i < n; ++i) {
+    owner[m.column[i]] = i;
+    m.motion = std::max(m.motion, Distance(tracks[i].value, next.values[m.column[i]], multiplier));
+  }
   for (int i = 0; i < n; ++i) {
     const int j = m.column[i];
     for (int k = 0; k < n; ++k) {
@@ -101,16 +106,30 @@ Matching Match(const std::vector<Track>& tracks, const Spectrum& next, bool mult
   return m;
 }
 
-// Follows the eigenvalues of matrix(t), t: 0 -> 1, from `tracks` (those of matrix(0)).
+// Follows the eigenvalues of matrix(t), t: 0 -> 1, from `tracks` (those of matrix(0)),
+// with steps up to max_step (ContinuationOptions); counts accepted steps and tries.
 template <class MatrixAt>
 void Continue(const MatrixAt& matrix, bool multiplier, const char* path,
-              const ModeReference& reference, const ContinuationOptions& o,
-              std::vector<Track>* tracks) {
-  double t = 0.0, dt = o.initial_step;
+              const ModeReference& reference, const ContinuationOptions& o, double max_step,
+              std::vector<Track>* tracks, int* steps, int* tries) {
+  double t = 0.0, dt = max_step;
   while (t < 1.0) {
     const double t1 = std::min(1.0, t + dt);
     const Spectrum next = Decompose(matrix(t1));
+    ++*tries;
     const Matching m = Match(*tracks, next, multiplier);
+    const bool long_step = t1 - t > o.initial_step * (1.0 + 1e-12);
+    if (long_step && (m.ratio > o.separation || m.motion > o.max_motion)) {
+      // Halve until both would pass with a margin if they scaled with the step, but not
+      // below initial_step (one monodromy per try: fewer wasted tries).
+      const double excess =
+          std::max(m.ratio / o.separation, m.motion / o.max_motion) / kLongStepMargin;
+      double h = t1 - t;
+      do h *= 0.5;
+      while (h > o.initial_step * (1.0 + 1e-12) && excess * h / (t1 - t) > 1.0);
+      dt = h;
+      continue;
+    }
     if (m.ratio > o.separation && dt > o.min_step) {
       dt *= 0.5;
       continue;
@@ -133,7 +152,8 @@ void Continue(const MatrixAt& matrix, bool multiplier, const char* path,
       tr.vector = next.vectors.col(m.column[i]);
     }
     t = t1;
-    if (m.ratio < 0.25 * o.separation) dt = std::min(2.0 * dt, o.initial_step);
+    ++*steps;
+    if (m.ratio < 0.25 * o.separation) dt = std::min(2.0 * dt, max_step);
   }
 }
 
@@ -186,8 +206,8 @@ std::vector<Track> StartTracks(const Eigen::MatrixXd& A0, const ModeReference& r
 // (solve/propagator.h, docs/solvers.md Eq. P1), for B0 + s (B(psi) - B0).
 class Monodromy {
  public:
-  Monodromy(const PeriodicInterpolant& B, const Eigen::MatrixXd& B0, int n)
-      : n_(n), k_(B.samples()), h_(2.0 * kPi / k_), B0_(B0) {
+  Monodromy(const PeriodicInterpolant& B, const Eigen::MatrixXd& B0, int n, int* computed)
+      : n_(n), k_(B.samples()), h_(2.0 * kPi / k_), B0_(B0), computed_(computed) {
     Eigen::VectorXd entries;
     for (int k = 0; k < k_; ++k) {
       double psi[2];
@@ -199,20 +219,22 @@ class Monodromy {
     }
   }
   int intervals() const { return k_; }
-  // exp(Omega_k) at s, k = 0..K-1 (those of the last s are kept: the continuation ends
-  // at s = 1, where the periodic eigenvectors need them again).
+  // exp(Omega_k) at s, k = 0..K-1 (those of s = 1 are kept: the continuation ends there,
+  // and the periodic eigenvectors need them again).
   const std::vector<Eigen::MatrixXd>& Propagators(double s) const {
-    if (e_.empty() || s != s_) {
-      e_.resize(k_);
+    std::vector<Eigen::MatrixXd>& e = s == 1.0 ? one_ : e_;
+    if (e.empty() || (s != 1.0 && s != s_)) {
+      e.resize(k_);
       Eigen::MatrixXd a1(n_, n_), a2(n_, n_);
       for (int k = 0; k < k_; ++k) {
         a1 = B0_ + s * d_[2 * k];
         a2 = B0_ + s * d_[2 * k + 1];
-        e_[k] = MagnusPropagator(a1, a2, h_);
+        e[k] = MagnusPropagator(a1, a2, h_);
       }
-      s_ = s;
+      if (s != 1.0) s_ = s;
+      ++*computed_;
     }
-    return e_;
+    return e;
   }
   Eigen::MatrixXd operator()(double s) const {
     Eigen::MatrixXd phi = Eigen::MatrixXd::Identity(n_, n_);
@@ -225,8 +247,9 @@ class Monodromy {
   double h_;
   Eigen::MatrixXd B0_;
   std::vector<Eigen::MatrixXd> d_;
+  int* computed_;  // sets of propagators computed
   mutable double s_ = 0.0;
-  mutable std::vector<Eigen::MatrixXd> e_;
+  mutable std::vector<Eigen::MatrixXd> e_, one_;
 };
 
 // Two pairs that lock at the same j/2 per rev give four real multipliers, and the two
@@ -289,14 +312,18 @@ Eigen::MatrixXd ContinuationStart(const ModeReference& reference, int n) {
 Eigen::VectorXd HarmonicEnergy(const Eigen::MatrixXcd& p, double omega_principal, bool is_real) {
   const int K = static_cast<int>(p.cols());
   const int lo = -K / 2 + 1;
-  // c_k = 1/K sum_j exp(-2 pi i k j / K) p_j for all k at once: C = p W.
-  const SampleAngles& angles = SampleAnglesOf(K);
-  Eigen::MatrixXcd W(K, K);
-  for (int idx = 0; idx < K; ++idx)
-    for (int j = 0; j < K; ++j) {
-      const int m = static_cast<int>(((static_cast<long>(lo + idx) * j) % K + K) % K);
-      W(j, idx) = Complex(angles.cos[m] / K, -angles.sin[m] / K);
-    }
+  // c_k = 1/K sum_j exp(-2 pi i k j / K) p_j for all k at once: C = p W (W per thread,
+  // for the last K).
+  thread_local Eigen::MatrixXcd W;
+  if (W.rows() != K) {
+    const SampleAngles& angles = SampleAnglesOf(K);
+    W.resize(K, K);
+    for (int idx = 0; idx < K; ++idx)
+      for (int j = 0; j < K; ++j) {
+        const int m = static_cast<int>(((static_cast<long>(lo + idx) * j) % K + K) % K);
+        W(j, idx) = Complex(angles.cos[m] / K, -angles.sin[m] / K);
+      }
+  }
   const Eigen::MatrixXcd C = p * W;
   Eigen::VectorXd energy = C.colwise().squaredNorm().transpose();
   if (is_real) {
@@ -321,7 +348,11 @@ Eigen::VectorXd HarmonicEnergy(const Eigen::MatrixXcd& p, double omega_principal
 std::vector<IdentifiedMode> LabelByContinuation(const std::vector<FloquetExponent>& exponents,
                                                 const PeriodicInterpolant& linearization,
                                                 const ModeReference& reference,
-                                                const ContinuationOptions& o) {
+                                                const ContinuationOptions& o,
+                                                ContinuationCounts* counts) {
+  ContinuationCounts local;
+  ContinuationCounts& count = counts ? *counts : local;
+  count = {};
   const int n = static_cast<int>(exponents.size());
   const int m = static_cast<int>(reference.projection.cols());
   const Eigen::MatrixXd A0 = ContinuationStart(reference, n);
@@ -344,7 +375,8 @@ std::vector<IdentifiedMode> LabelByContinuation(const std::vector<FloquetExponen
   const Eigen::MatrixXd B0 = Eigen::Map<const Eigen::MatrixXd>(mean.data(), n, n);
   std::vector<Track> tracks = StartTracks(A0, reference, o);
   Continue([&](double t) -> Eigen::MatrixXd { return A0 + t * (B0 - A0); }, false,
-           "vacuum to mean system, t", reference, o, &tracks);
+           "vacuum to mean system, t", reference, o, o.initial_step, &tracks, &count.t_steps,
+           &count.t_tries);
 
   double variation = 0.0;
   for (int j = 0; j < linearization.samples(); ++j)
@@ -356,8 +388,9 @@ std::vector<IdentifiedMode> LabelByContinuation(const std::vector<FloquetExponen
   for (Track& t : tracks) t.value = std::exp(2.0 * kPi * t.eta);
   std::vector<Eigen::MatrixXd> propagators;
   if (!constant) {
-    const Monodromy monodromy(linearization, B0, n);
-    Continue(monodromy, true, "mean to periodic system, s", reference, o, &tracks);
+    const Monodromy monodromy(linearization, B0, n, &count.monodromies);
+    Continue(monodromy, true, "mean to periodic system, s", reference, o,
+             std::max(o.max_step, o.initial_step), &tracks, &count.s_steps, &count.s_tries);
     propagators = monodromy.Propagators(1.0);
   }
 

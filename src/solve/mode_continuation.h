@@ -39,6 +39,26 @@ struct ContinuationOptions {
   // B is constant if max |B(psi) - B0| <= constant_tolerance * max(1, max |B0|) (hover:
   // the response is steady to the integration accuracy, not to round-off).
   double constant_tolerance = 1e-6;
+  // Step 3 (s) is adaptive above initial_step: a step longer than initial_step (the
+  // first tries max_step; a step doubles after a match under separation / 4 of its
+  // rivals) is accepted if every match is under separation times its nearest rival and
+  // no exponent moves by more than max_motion per rev in it, else halved (as often as
+  // needed for both to pass by a margin if they scaled with the step, down to
+  // initial_step); at initial_step and below the rules above apply. The
+  // labels are discrete and the exponents do not come from the continuation, so only
+  // the resolution of the path changes. max_step = initial_step: the fixed-step
+  // continuation (step 2 is always that: its steps are cheap eigenvalue problems).
+  double max_step = 1.0;
+  double max_motion = 0.1;
+};
+
+// Work done by one LabelByContinuation (for tests and benchmarks): accepted steps and
+// eigenvalue problems (accepted or rejected) of steps 2 and 3, and sets of K Magnus
+// propagators computed in step 3.
+struct ContinuationCounts {
+  int t_steps = 0, t_tries = 0;
+  int s_steps = 0, s_tries = 0;
+  int monodromies = 0;
 };
 
 // One entry per conjugate pair (the member with Im Lambda > 0) and per real multiplier,
@@ -48,7 +68,8 @@ struct ContinuationOptions {
 std::vector<IdentifiedMode> LabelByContinuation(const std::vector<FloquetExponent>& exponents,
                                                 const PeriodicInterpolant& linearization,
                                                 const ModeReference& reference,
-                                                const ContinuationOptions& options = {});
+                                                const ContinuationOptions& options = {},
+                                                ContinuationCounts* counts = nullptr);
 
 // A0 of step 1 for a system of size n, empty if the reference gives none.
 Eigen::MatrixXd ContinuationStart(const ModeReference& reference, int n);
