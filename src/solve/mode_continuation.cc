@@ -389,8 +389,11 @@ std::vector<IdentifiedMode> LabelByContinuation(const std::vector<FloquetExponen
   std::vector<Eigen::MatrixXd> propagators;
   if (!constant) {
     const Monodromy monodromy(linearization, B0, n, &count.monodromies);
+    const bool one_label = std::all_of(tracks.begin(), tracks.end(),
+                                       [&](const Track& t) { return t.label == tracks[0].label; });
+    const double max_step = one_label ? o.max_step_one_label : o.max_step;
     Continue(monodromy, true, "mean to periodic system, s", reference, o,
-             std::max(o.max_step, o.initial_step), &tracks, &count.s_steps, &count.s_tries);
+             std::max(max_step, o.initial_step), &tracks, &count.s_steps, &count.s_tries);
     propagators = monodromy.Propagators(1.0);
   }
 

@@ -39,16 +39,19 @@ struct ContinuationOptions {
   // B is constant if max |B(psi) - B0| <= constant_tolerance * max(1, max |B0|) (hover:
   // the response is steady to the integration accuracy, not to round-off).
   double constant_tolerance = 1e-6;
-  // Step 3 (s) is adaptive above initial_step: a step longer than initial_step (the
-  // first tries max_step; a step doubles after a match under separation / 4 of its
-  // rivals) is accepted if every match is under separation times its nearest rival and
-  // no exponent moves by more than max_motion per rev in it, else halved (as often as
-  // needed for both to pass by a margin if they scaled with the step, down to
-  // initial_step); at initial_step and below the rules above apply. The
-  // labels are discrete and the exponents do not come from the continuation, so only
-  // the resolution of the path changes. max_step = initial_step: the fixed-step
-  // continuation (step 2 is always that: its steps are cheap eigenvalue problems).
-  double max_step = 1.0;
+  // Step 3 (s) may be adaptive above initial_step, up to max_step, or up to
+  // max_step_one_label when the tracks carry at most one label (nothing to exchange: the
+  // rigid flap). A step longer than initial_step (the first tries the limit; a step
+  // doubles after a match under separation / 4 of its rivals) is accepted if every match
+  // is under separation times its nearest rival and no exponent moves by more than
+  // max_motion per rev in it, else halved (as often as needed for both to pass by a
+  // margin if they scaled with the step, down to initial_step); at initial_step and below
+  // the rules above apply. Not the default with several labels: long steps can pass a
+  // close approach the fixed steps resolve and flag (soft blade, 12 modes, x_I = -0.05 c,
+  // mu = 0.25: lag1 and torsion1 exchanged, docs/solvers.md "Mode identification").
+  // Step 2 always has fixed steps (cheap eigenvalue problems).
+  double max_step = 0.125;
+  double max_step_one_label = 1.0;
   double max_motion = 0.1;
 };
 

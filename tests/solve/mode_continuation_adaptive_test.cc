@@ -1,6 +1,7 @@
 // The adaptive step in s of the label continuation (solve/mode_continuation.h) against
 // the fixed-step one (max_step = initial_step) on textbook systems: the same labels and
-// continued branches, with fewer monodromies (counted, not timed).
+// continued branches, with fewer monodromies (counted, not timed). With several labels
+// it is an option (max_step); with one label the default.
 #include "solve/mode_continuation.h"
 
 #include <gtest/gtest.h>
@@ -37,7 +38,13 @@ std::vector<FloquetExponent> Exponents(const MatrixAt& B, int n) {
 
 ContinuationOptions Fixed() {
   ContinuationOptions o;
-  o.max_step = o.initial_step;
+  o.max_step = o.max_step_one_label = o.initial_step;
+  return o;
+}
+
+ContinuationOptions Adaptive() {
+  ContinuationOptions o;
+  o.max_step = 1.0;
   return o;
 }
 
@@ -81,7 +88,7 @@ TEST(ModeContinuationAdaptiveTest, CrossingPairKeepsTheLabelsOfTheFixedStep) {
   const ModeReference ref = system.Reference();
   ContinuationCounts fixed_count, adaptive_count;
   const auto fixed = LabelByContinuation(exponents, B, ref, Fixed(), &fixed_count);
-  const auto adaptive = LabelByContinuation(exponents, B, ref, {}, &adaptive_count);
+  const auto adaptive = LabelByContinuation(exponents, B, ref, Adaptive(), &adaptive_count);
   ASSERT_EQ(fixed.size(), 2u);
   ASSERT_EQ(adaptive.size(), 2u);
   for (size_t i = 0; i < fixed.size(); ++i) {
@@ -111,7 +118,7 @@ TEST(ModeContinuationAdaptiveTest, CrossingPairKeepsTheLabelsOfTheFixedStep) {
 TEST(ModeContinuationAdaptiveTest, OneLabelTakesOneStep) {
   // A single damped oscillator with a small parametric stiffness: no rival label, the
   // exponent moves little, so s goes 0 -> 1 in one step whose propagators are those the
-  // periodic eigenvector needs anyway (one monodromy instead of eight).
+  // periodic eigenvector needs anyway (one monodromy instead of eight), by default.
   auto matrix = [](double psi, Eigen::MatrixXd* b) {
     b->resize(2, 2);
     *b << 0, 1, -(1.1 * 1.1 + 0.1 * std::cos(psi)), -0.2;
