@@ -224,13 +224,9 @@ class Monodromy {
   const std::vector<Eigen::MatrixXd>& Propagators(double s) const {
     std::vector<Eigen::MatrixXd>& e = s == 1.0 ? one_ : e_;
     if (e.empty() || (s != 1.0 && s != s_)) {
-      e.resize(k_);
-      Eigen::MatrixXd a1(n_, n_), a2(n_, n_);
-      for (int k = 0; k < k_; ++k) {
-        a1 = B0_ + s * d_[2 * k];
-        a2 = B0_ + s * d_[2 * k + 1];
-        e[k] = MagnusPropagator(a1, a2, h_);
-      }
+      std::vector<Eigen::MatrixXd> a(d_.size());
+      for (std::size_t i = 0; i < d_.size(); ++i) a[i] = B0_ + s * d_[i];
+      e = MagnusPropagators(a, h_);
       if (s != 1.0) s_ = s;
       ++*computed_;
     }

@@ -174,16 +174,23 @@ Eigen::MatrixXd MagnusExponent(const Eigen::MatrixXd& A1, const Eigen::MatrixXd&
   return Magnus(A1, A2, h);
 }
 
-Eigen::MatrixXd MagnusPropagator(const Eigen::MatrixXd& A1, const Eigen::MatrixXd& A2, double h) {
-  return WithSize(static_cast<int>(A1.rows()), [&](auto size) -> Eigen::MatrixXd {
+std::vector<Eigen::MatrixXd> MagnusPropagators(const std::vector<Eigen::MatrixXd>& A, double h) {
+  ROTORAERO_ASSERT(!A.empty() && A.size() % 2 == 0);
+  return WithSize(static_cast<int>(A[0].rows()), [&](auto size) {
     using M = Eigen::Matrix<double, decltype(size)::value, decltype(size)::value>;
-    const M a1 = A1, a2 = A2;
-    M omega = Magnus(a1, a2, h);
-    const Eigen::VectorXd d = UsefulBalancing(omega);
-    if (d.size() == 0) return omega.exp();
-    Similarity(d, &omega, false);
-    M e = omega.exp();
-    Similarity(d, &e, true);
+    std::vector<Eigen::MatrixXd> e(A.size() / 2);
+    Eigen::VectorXd d;  // from the first interval, as in PropagatorsOfSize
+    M a1, a2, omega, exp_omega;
+    for (std::size_t k = 0; k < e.size(); ++k) {
+      a1 = A[2 * k];
+      a2 = A[2 * k + 1];
+      omega = Magnus(a1, a2, h);
+      if (k == 0) d = UsefulBalancing(omega);
+      if (d.size() > 0) Similarity(d, &omega, false);
+      exp_omega = omega.exp();
+      if (d.size() > 0) Similarity(d, &exp_omega, true);
+      e[k] = exp_omega;
+    }
     return e;
   });
 }

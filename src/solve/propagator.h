@@ -24,8 +24,10 @@ using LinearFunction = std::function<void(double psi, Eigen::MatrixXd* B, Eigen:
 //   Omega = h/2 (A1 + A2) + sqrt(3)/12 h^2 [A2, A1].
 Eigen::MatrixXd MagnusExponent(const Eigen::MatrixXd& A1, const Eigen::MatrixXd& A2, double h);
 
-// exp(Omega), the propagator of that interval (work on the stack for a few states).
-Eigen::MatrixXd MagnusPropagator(const Eigen::MatrixXd& A1, const Eigen::MatrixXd& A2, double h);
+// exp(Omega_k) of intervals k = 0..K-1 of length h from A = [A1_0, A2_0, A1_1, ...], B at
+// their Gauss points (2K matrices), balanced once for all as ComputePropagators (work on
+// the stack for a few states).
+std::vector<Eigen::MatrixXd> MagnusPropagators(const std::vector<Eigen::MatrixXd>& A, double h);
 
 // The Gauss points of interval k of K over [0, 2 pi).
 void GaussPoints(int k, int intervals, double* psi1, double* psi2);

@@ -188,7 +188,7 @@ TEST(PropagatorTest, BalancedExponentialOfAStiffSystemIsTheAnalyticOne) {
     for (double h : {2.0 * kPi / 1024, 2.0 * kPi / 64}) {  // w_max h = 4.9 and 79
       const Eigen::MatrixXd exact = sys.Exp(h);
       const Eigen::MatrixXd plain = (h * sys.B).exp();
-      const Eigen::MatrixXd balanced = MagnusPropagator(sys.B, sys.B, h);
+      const Eigen::MatrixXd balanced = MagnusPropagators({sys.B, sys.B}, h).front();
       const double e_plain = ScaledError(plain, exact, 800.0);
       const double e_balanced = ScaledError(balanced, exact, 800.0);
       // Measured (scaled errors): balanced 3e-16 to 5e-15; plain 2e-12 to 2.6e-10, the
