@@ -10,22 +10,12 @@
 #include <string>
 
 #include "solve/floquet.h"
+#include "support/periodic_table.h"
 
 namespace rotoraero {
 namespace {
 
-// The samples of B(psi) at K azimuths as the interpolant the continuation reads.
-template <class MatrixAt>
-PeriodicInterpolant Table(const MatrixAt& B, int n, int K = 64) {
-  Eigen::MatrixXd t(n * n, K);
-  Eigen::MatrixXd b(n, n);
-  const auto psi = PeriodicInterpolant::Azimuths(K);
-  for (int j = 0; j < K; ++j) {
-    B(psi[j], &b);
-    t.col(j) = Eigen::Map<const Eigen::VectorXd>(b.data(), n * n);
-  }
-  return PeriodicInterpolant(t);
-}
+using testing_support::Table;
 
 template <class MatrixAt>
 std::vector<FloquetExponent> Exponents(const MatrixAt& B, int n) {
