@@ -340,6 +340,16 @@ std::vector<SectionState> BladeOperator::SectionStates(
   return out;
 }
 
+std::vector<double> BladeOperator::TangentialVelocities(
+    double psi, const OperatingPoint& op,
+    const std::vector<std::array<Jet<double>, kNumFields>>& fields) const {
+  const std::vector<Jet<double>> u = Foreshortening(mesh_, fields);
+  std::vector<double> u_T(mesh_.num_stations());
+  for (int g = 0; g < mesh_.num_stations(); ++g)
+    u_T[g] = AeroKinematics(psi, op, g, fields[g], u[g]).u_T;
+  return u_T;
+}
+
 template void BladeOperator::Coefficients<double>(
     double, const OperatingPoint&, const std::vector<std::array<Jet<double>, kNumFields>>&,
     std::vector<std::array<double, kNumFields>>*, const OperatorTerms&,

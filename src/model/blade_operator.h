@@ -92,6 +92,13 @@ class BladeOperator {
       double psi, const OperatingPoint& op,
       const std::vector<std::array<Jet<double>, kNumFields>>& fields) const;
 
+  // u_T at every station (SectionKinematics, no inflow states): where one changes sign
+  // the section enters or leaves reversed flow and its loads jump (docs/theory.md
+  // Eq. (A15r)); the blade's switching functions (system/periodic_system.h).
+  std::vector<double> TangentialVelocities(
+      double psi, const OperatingPoint& op,
+      const std::vector<std::array<Jet<double>, kNumFields>>& fields) const;
+
   double air_density() const { return air_density_; }
   const SectionModel* aero() const { return aero_.get(); }
 

@@ -256,6 +256,20 @@ void BladeSystem::DoEvaluateJacobians(double psi, const Eigen::VectorXd& q,
   }
 }
 
+int BladeSystem::num_switches() const {
+  const bool air = op_.aero() && op_.air_density() > 0.0 && options_.terms.aerodynamic;
+  return air ? ns_ : 0;
+}
+
+void BladeSystem::DoSwitches(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                             Eigen::VectorXd* s) const {
+  std::vector<std::array<Jet<double>, kNumFields>> jets;
+  FieldJets(Eigen::VectorXd(q.head(n_)), Eigen::VectorXd(q.tail(n_)),
+            Eigen::VectorXd(qdot.tail(n_)), &jets);
+  const std::vector<double> u_T = op_.TangentialVelocities(psi, point_, jets);
+  *s = Eigen::Map<const Eigen::VectorXd>(u_T.data(), ns_);
+}
+
 BasisChoice ChooseBasis(const Structure& s, const BasisOptions& o, double theta0) {
   BasisChoice b;
   const Mesh& mesh = s.mesh;

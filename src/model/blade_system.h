@@ -38,6 +38,8 @@ class BladeSystem : public PeriodicSystemWithJacobians {
   int size() const override { return 2 * n_; }
   int num_coordinates() const { return n_; }
   ModeReference Modes() const override { return modes_; }
+  // u_T at every station with air (BladeOperator::TangentialVelocities), none without.
+  int num_switches() const override;
 
   // R(y, y', y''; psi) and, if non-null, dR/dy, dR/dy', dR/dy''.
   void Residual(double psi, const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
@@ -71,6 +73,8 @@ class BladeSystem : public PeriodicSystemWithJacobians {
   void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                            Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
                            Eigen::MatrixXd* dFdqdot) const override;
+  void DoSwitches(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                  Eigen::VectorXd* s) const override;
 
  private:
   void ResidualValue(double psi, const Eigen::VectorXd& y, const Eigen::VectorXd& yd,

@@ -29,9 +29,66 @@ std::vector<double> PeriodicInterpolant::Azimuths(int n) {
   return psi;
 }
 
+namespace {
+
+// t mod 2 pi in [0, 2 pi).
+double Reduced(double t) {
+  const double tau = t - 2.0 * kPi * std::floor(t / (2.0 * kPi));
+  return tau >= 2.0 * kPi ? 0.0 : tau;
+}
+
+}  // namespace
+
+double PeriodicInterpolant::Sawtooth(double t) { return 0.5 - Reduced(t) / (2.0 * kPi); }
+
+double PeriodicInterpolant::SawtoothIntegral(double t) {
+  const double tau = Reduced(t);
+  return 0.5 * tau - tau * tau / (4.0 * kPi);
+}
+
 PeriodicInterpolant::PeriodicInterpolant(const Eigen::MatrixXd& samples)
     : n_(static_cast<int>(samples.cols())), samples_(samples) {
   ROTORAERO_ASSERT(n_ >= 2);
+  Fit(samples);
+}
+
+PeriodicInterpolant::PeriodicInterpolant(const Eigen::MatrixXd& samples,
+                                         std::vector<double> jump_azimuths,
+                                         const Eigen::MatrixXd& jumps,
+                                         const Eigen::MatrixXd& slope_jumps)
+    : n_(static_cast<int>(samples.cols())), samples_(samples) {
+  const auto c = static_cast<Eigen::Index>(jump_azimuths.size());
+  ROTORAERO_ASSERT(n_ >= 2 && jumps.rows() == samples.rows() && jumps.cols() == c);
+  ROTORAERO_ASSERT(slope_jumps.size() == 0 ||
+                   (slope_jumps.rows() == samples.rows() && slope_jumps.cols() == c));
+  if (c == 0) {
+    Fit(samples);
+    return;
+  }
+  for (double& psi : jump_azimuths) psi = Reduced(psi);
+  jump_psi_ = std::move(jump_azimuths);
+  jumps_ = jumps;
+  slope_jumps_ = slope_jumps;
+  // The smoother remainder at the samples (Eq. P6).
+  Fit(samples - JumpTerms(Azimuths(n_)));
+}
+
+Eigen::MatrixXd PeriodicInterpolant::JumpTerms(const std::vector<double>& psi) const {
+  const auto c = static_cast<Eigen::Index>(jump_psi_.size());
+  const auto m = static_cast<Eigen::Index>(psi.size());
+  Eigen::MatrixXd h(c, m);
+  for (Eigen::Index j = 0; j < m; ++j)
+    for (Eigen::Index i = 0; i < c; ++i) h(i, j) = Sawtooth(psi[j] - jump_psi_[i]);
+  Eigen::MatrixXd terms = jumps_ * h;
+  if (slope_jumps_.size() > 0) {
+    for (Eigen::Index j = 0; j < m; ++j)
+      for (Eigen::Index i = 0; i < c; ++i) h(i, j) = SawtoothIntegral(psi[j] - jump_psi_[i]);
+    terms.noalias() += slope_jumps_ * h;
+  }
+  return terms;
+}
+
+void PeriodicInterpolant::Fit(const Eigen::MatrixXd& samples) {
   const SampleAngles& angles = SampleAnglesOf(n_);
   const int d = static_cast<int>(samples.rows());
   const int k_max = n_ / 2;
@@ -94,6 +151,7 @@ void PeriodicInterpolant::Evaluate(double psi, Eigen::VectorXd* x, Eigen::Vector
   t.resize(2 * (k_max + 1));
   Harmonics(psi, k_max, t.data());
   if (x) x->noalias() = coefficients_ * t;
+  if (x && !jump_psi_.empty()) *x += JumpTerms({psi});
   if (xdot) {
     dt.resize(t.size());
     for (int k = 0; k <= k_max; ++k) {
@@ -101,6 +159,11 @@ void PeriodicInterpolant::Evaluate(double psi, Eigen::VectorXd* x, Eigen::Vector
       dt(k_max + 1 + k) = k * t(k);
     }
     xdot->noalias() = coefficients_ * dt;
+    if (!jump_psi_.empty()) {
+      *xdot -= jumps_.rowwise().sum() / (2.0 * kPi);  // H' = -1 / (2 pi), G' = H
+      for (std::size_t c = 0; c < jump_psi_.size() && slope_jumps_.size() > 0; ++c)
+        *xdot += Sawtooth(psi - jump_psi_[c]) * slope_jumps_.col(static_cast<Eigen::Index>(c));
+    }
   }
 }
 
@@ -112,6 +175,7 @@ void PeriodicInterpolant::EvaluateMany(const std::vector<double>& psi, Eigen::Ma
   for (std::size_t j = 0; j < psi.size(); ++j) Harmonics(psi[j], k_max, t.col(j).data());
   x->resize(coefficients_.rows(), t.cols());
   x->noalias() = coefficients_ * t;
+  if (!jump_psi_.empty()) *x += JumpTerms(psi);
 }
 
 }  // namespace rotoraero

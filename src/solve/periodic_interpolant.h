@@ -2,6 +2,11 @@
 // spaced samples psi_j = 2 pi j / N: spectrally accurate for smooth periodic functions,
 // with an exact derivative of the interpolant. Used for the periodic response q^k(psi)
 // and for the tabulated linearization B^k(psi), f^k(psi) of quasilinearization.
+// A function with jumps at known azimuths (B and f where reversed flow begins or ends at
+// a station) is interpolated with those jumps removed (Krylov-Lanczos; Eckhoff, Math.
+// Comp. 64, 1995): the trigonometric interpolant of the smoother remainder
+// x - sum_c [J_c H(psi - psi_c) + D_c G(psi - psi_c)] plus those terms, J_c and D_c the
+// jumps of x and x' (docs/solvers.md Eq. P6).
 #pragma once
 
 #include <vector>
@@ -23,6 +28,17 @@ class PeriodicInterpolant {
   PeriodicInterpolant() = default;
   // Column j of `samples` is the value at psi_j = 2 pi j / N (N = samples.cols() >= 2).
   explicit PeriodicInterpolant(const Eigen::MatrixXd& samples);
+  // With jumps: column c of `jumps` is x(psi_c+) - x(psi_c-) at psi_c = jump_azimuths[c]
+  // (any real psi_c), of `slope_jumps` x'(psi_c+) - x'(psi_c-) (or empty: none); the
+  // samples are the function's values.
+  PeriodicInterpolant(const Eigen::MatrixXd& samples, std::vector<double> jump_azimuths,
+                      const Eigen::MatrixXd& jumps, const Eigen::MatrixXd& slope_jumps);
+
+  // The unit sawtooth H(t) = 1/2 - tau / (2 pi), tau = t mod 2 pi: periodic, a jump of +1
+  // at t = 0 (H(0) = 1/2, the right limit), slope -1 / (2 pi) elsewhere; and its
+  // integral G(t) = tau / 2 - tau^2 / (4 pi): continuous, periodic, G' = H (Eq. P6).
+  static double Sawtooth(double t);
+  static double SawtoothIntegral(double t);
 
   static std::vector<double> Azimuths(int n);  // psi_j, j = 0..n-1
 
@@ -36,12 +52,21 @@ class PeriodicInterpolant {
   // The stored sample j.
   Eigen::VectorXd Sample(int j) const { return samples_.col(j); }
   const Eigen::MatrixXd& sample_matrix() const { return samples_; }
+  // Azimuths of the jumps, in [0, 2 pi), in the order given (empty: a smooth function).
+  const std::vector<double>& jump_azimuths() const { return jump_psi_; }
 
  private:
   int n_ = 0;
   Eigen::MatrixXd samples_;
   // d x 2 (K + 1): the coefficients of cos(k psi), k = 0..K, then of sin(k psi).
   Eigen::MatrixXd coefficients_;
+  std::vector<double> jump_psi_;
+  Eigen::MatrixXd jumps_, slope_jumps_;  // d x C (slope_jumps_: or empty)
+
+  // sum_c [J_c H(psi_j - psi_c) + D_c G(psi_j - psi_c)], column j for psi[j].
+  Eigen::MatrixXd JumpTerms(const std::vector<double>& psi) const;
+
+  void Fit(const Eigen::MatrixXd& samples);
 };
 
 }  // namespace rotoraero

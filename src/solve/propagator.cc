@@ -1,5 +1,6 @@
 #include "solve/propagator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 
@@ -100,11 +101,13 @@ Eigen::VectorXd UsefulBalancing(const M& omega) {
 
 // ComputePropagators with N x N work matrices.
 template <int N>
-Propagators PropagatorsOfSize(const LinearSamples& Bf, int n, int intervals, bool forced) {
+Propagators PropagatorsOfSize(const LinearSamples& Bf, int n, const std::vector<double>& ends,
+                              bool forced) {
   using M = Eigen::Matrix<double, N, N>;
   using Augmented = Eigen::Matrix<double, kPlusOne<N>, kPlusOne<N>>;
   using V = Eigen::Matrix<double, N, 1>;
-  const double h = 2.0 * kPi / intervals;
+  const int intervals = static_cast<int>(ends.size()) - 1;
+  const double c = std::sqrt(3.0) / 6.0;
   Propagators p;
   p.E.resize(intervals);
   if (forced) p.g.resize(intervals);
@@ -120,8 +123,11 @@ Propagators PropagatorsOfSize(const LinearSamples& Bf, int n, int intervals, boo
     const int i = k % kGaussBlock;
     if (i == 0) {
       psi.resize(2 * std::min(kGaussBlock, intervals - k));
-      for (std::size_t j = 0; j < psi.size() / 2; ++j)
-        GaussPoints(k + static_cast<int>(j), intervals, &psi[2 * j], &psi[2 * j + 1]);
+      for (std::size_t j = 0; j < psi.size() / 2; ++j) {
+        const double a = ends[k + j], b = ends[k + j + 1];
+        psi[2 * j] = a + (0.5 - c) * (b - a);
+        psi[2 * j + 1] = a + (0.5 + c) * (b - a);
+      }
       Bf(psi, &entries);
       ROTORAERO_ASSERT(entries.rows() == n * n + n &&
                        entries.cols() == static_cast<Eigen::Index>(psi.size()));
@@ -132,6 +138,7 @@ Propagators PropagatorsOfSize(const LinearSamples& Bf, int n, int intervals, boo
       w1 = entries.col(2 * i).tail(n);
       w2 = entries.col(2 * i + 1).tail(n);
     }
+    const double h = ends[k + 1] - ends[k];
     omega = Magnus(A1, A2, h);
     if (k == 0) d = UsefulBalancing(omega);
     if (d.size() > 0) Similarity(d, &omega, false);
@@ -219,11 +226,35 @@ std::vector<Eigen::VectorXd> Propagators::March(const Eigen::VectorXd& q0) const
   return q;
 }
 
-Propagators ComputePropagators(const LinearSamples& Bf, int n, int intervals, bool forced) {
-  ROTORAERO_ASSERT(n > 0 && intervals > 0);
+Propagators ComputePropagators(const LinearSamples& Bf, int n, const std::vector<double>& ends,
+                               bool forced) {
+  ROTORAERO_ASSERT(n > 0 && ends.size() >= 2);
   return WithSize(n, [&](auto size) {
-    return PropagatorsOfSize<decltype(size)::value>(Bf, n, intervals, forced);
+    return PropagatorsOfSize<decltype(size)::value>(Bf, n, ends, forced);
   });
+}
+
+Propagators ComputePropagators(const LinearSamples& Bf, int n, int intervals, bool forced) {
+  ROTORAERO_ASSERT(intervals > 0);
+  return ComputePropagators(Bf, n, IntervalEnds(intervals, {}), forced);
+}
+
+std::vector<double> IntervalEnds(int intervals, const std::vector<double>& breaks) {
+  std::vector<double> ends(intervals + 1);
+  for (int k = 0; k <= intervals; ++k) ends[k] = 2.0 * kPi * k / intervals;
+  ends.back() = 2.0 * kPi;
+  // A break this close to an end would only add a vanishing interval.
+  const double min_gap = 1e-9;
+  for (double b : breaks) {
+    b -= 2.0 * kPi * std::floor(b / (2.0 * kPi));
+    const double k = std::round(b / (2.0 * kPi) * intervals);
+    if (std::abs(b - 2.0 * kPi * k / intervals) > min_gap) ends.push_back(b);
+  }
+  std::sort(ends.begin(), ends.end());
+  ends.erase(std::unique(ends.begin(), ends.end(),
+                         [&](double a, double b) { return b - a <= min_gap; }),
+             ends.end());
+  return ends;
 }
 
 Propagators ComputePropagators(const LinearFunction& Bf, int n, int intervals, bool forced) {

@@ -49,6 +49,13 @@ using LinearSamples = std::function<void(const std::vector<double>& psi, Eigen::
 // The K propagators (and particular increments if `forced`) of q' = B q + f, q of size n.
 // B and f are asked for at the Gauss points of kGaussBlock intervals at a time.
 Propagators ComputePropagators(const LinearSamples& Bf, int n, int intervals, bool forced);
+// On the intervals [ends_k, ends_{k+1}] (increasing, from 0 to 2 pi): intervals that end
+// where B or f jump keep the fourth order (docs/solvers.md Eq. P6).
+Propagators ComputePropagators(const LinearSamples& Bf, int n, const std::vector<double>& ends,
+                               bool forced);
+// The ends of K equal intervals of [0, 2 pi] with the azimuths `breaks` (any real, taken
+// modulo 2 pi) added as further ends: 0 = psi_0 < ... < 2 pi, the K + 1 equal ends kept.
+std::vector<double> IntervalEnds(int intervals, const std::vector<double>& breaks);
 Propagators ComputePropagators(const LinearFunction& Bf, int n, int intervals, bool forced);
 inline constexpr int kGaussBlock = 32;
 

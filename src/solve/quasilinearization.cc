@@ -69,10 +69,14 @@ constexpr int kMaxPropagatorIntervals = 16384;
 // `samples` > 0 tabulated at equally spaced azimuths and interpolated.
 class Linearization {
  public:
-  Linearization(const PeriodicSystem& system, const PeriodicInterpolant& about, int samples)
+  // `search`: the equally spaced azimuths between which the switching functions' sign
+  // changes are looked for (0: the model's jumps are not located).
+  Linearization(const PeriodicSystem& system, const PeriodicInterpolant& about, int samples,
+                int search)
       : system_(system), about_(about), n_(system.size()) {
     q_.setZero(n_);
     qdot_.setZero(n_);
+    if (search > 0 && system.num_switches() > 0) LocateJumps(search);
     if (samples > 0) {
       Eigen::MatrixXd table(n_ * n_ + n_, samples);
       Eigen::MatrixXd B(n_, n_);
@@ -83,9 +87,35 @@ class Linearization {
         table.col(j).head(n_ * n_) = Eigen::Map<const Eigen::VectorXd>(B.data(), n_ * n_);
         table.col(j).tail(n_) = f;
       }
-      table_ = PeriodicInterpolant(table);
+      // The jumps of [vec(B); f] and of its psi-derivative at each psi_c, from two
+      // evaluations on either side (one-sided differences over kSlopeStep; Eq. P6).
+      const auto c_count = static_cast<Eigen::Index>(jumps_.size());
+      Eigen::MatrixXd jumps(n_ * n_ + n_, c_count), slope_jumps(n_ * n_ + n_, c_count);
+      Eigen::VectorXd near(n_ * n_ + n_), far(n_ * n_ + n_);
+      auto entries_at = [&](double at, Eigen::VectorXd* e) {
+        Direct(at, &B, &f);
+        e->head(n_ * n_) = Eigen::Map<const Eigen::VectorXd>(B.data(), n_ * n_);
+        e->tail(n_) = f;
+      };
+      for (Eigen::Index c = 0; c < c_count; ++c) {
+        jumps.col(c).setZero();
+        slope_jumps.col(c).setZero();
+        for (int side : {1, -1}) {
+          // The slope's step stays on this side of the neighbouring jump.
+          const double step =
+              std::min(kSlopeStep, 0.25 * Gap(jumps_, static_cast<std::size_t>(c), side));
+          entries_at(jumps_[c] + side * kJumpSide, &near);
+          entries_at(jumps_[c] + side * (kJumpSide + step), &far);
+          jumps.col(c) += side * near;
+          slope_jumps.col(c) += (far - near) / step;
+        }
+      }
+      table_ = PeriodicInterpolant(table, jumps_, jumps, slope_jumps);
     }
   }
+
+  // Where F may jump along q^k: the sign changes of the model's switching functions.
+  const std::vector<double>& jumps() const { return jumps_; }
 
   void Evaluate(double psi, Eigen::MatrixXd* B, Eigen::VectorXd* f) {
     if (table_.empty()) return Direct(psi, B, f);
@@ -142,9 +172,80 @@ class Linearization {
     *f = lu_.solve(rhs_);
   }
 
+  // The sign changes of the switching functions along q^k(psi) (s < 0 against s >= 0,
+  // as the models branch), between `search` equally spaced azimuths, each to kJumpTolerance
+  // by the Illinois variant of regula falsi. Two sign changes of one function between
+  // neighbouring azimuths are not seen (a station touching u_T = 0).
+  void LocateJumps(int search) {
+    const auto psi = PeriodicInterpolant::Azimuths(search);
+    Eigen::MatrixXd s(system_.num_switches(), search);
+    Eigen::VectorXd si;
+    for (int j = 0; j < search; ++j) {
+      SwitchesAt(psi[j], &si);
+      s.col(j) = si;
+    }
+    const auto negative = [](double v) { return v < 0.0; };
+    for (Eigen::Index i = 0; i < s.rows(); ++i)
+      for (int j = 0; j < search; ++j) {
+        const int next = (j + 1) % search;
+        if (negative(s(i, j)) == negative(s(i, next))) continue;
+        double a = psi[j], b = psi[j] + 2.0 * kPi / search, fa = s(i, j), fb = s(i, next);
+        int side = 0;
+        for (int it = 0; it < 60 && b - a > kJumpTolerance; ++it) {
+          const double m = (fa == fb) ? 0.5 * (a + b) : b - fb * (b - a) / (fb - fa);
+          const double c = std::clamp(m, a + 0.01 * (b - a), b - 0.01 * (b - a));
+          SwitchesAt(c, &si);
+          const double fc = si(i);
+          if (negative(fc) == negative(fb)) {
+            b = c;
+            fb = fc;
+            if (side == 1) fa *= 0.5;
+            side = 1;
+          } else {
+            a = c;
+            fa = fc;
+            if (side == -1) fb *= 0.5;
+            side = -1;
+          }
+        }
+        jumps_.push_back(0.5 * (a + b));
+      }
+    std::sort(jumps_.begin(), jumps_.end());
+    // Two jumps closer than kMinJumpGap (a station dipping into reversed flow for an
+    // instant) are left out: a pulse that short changes no integral that matters, and
+    // their one-sided evaluations would straddle each other.
+    const std::size_t m = jumps_.size();
+    std::vector<double> kept;
+    for (std::size_t c = 0; c < m && m >= 2; ++c) {
+      if (Gap(jumps_, c, 1) >= kMinJumpGap && Gap(jumps_, c, -1) >= kMinJumpGap)
+        kept.push_back(jumps_[c]);
+    }
+    if (m >= 2) jumps_ = std::move(kept);
+  }
+
+  // The distance from jump c to the next one on `side` (+1 after, -1 before), cyclic.
+  static double Gap(const std::vector<double>& psi, std::size_t c, int side) {
+    const std::size_t m = psi.size();
+    if (m < 2) return 2.0 * kPi;
+    const std::size_t other = side > 0 ? (c + 1) % m : (c + m - 1) % m;
+    const double d = side * (psi[other] - psi[c]);
+    return d > 0.0 ? d : d + 2.0 * kPi;
+  }
+
+  void SwitchesAt(double psi, Eigen::VectorXd* s) {
+    if (!about_.empty()) about_.Evaluate(psi, &q_, &qdot_);
+    system_.Switches(psi, q_, qdot_, s);
+  }
+
+  // One-sided evaluations of a jump at psi_c are at psi_c +- kJumpSide and, for the slopes,
+  // kSlopeStep further; the jump is located to kJumpTolerance.
+  static constexpr double kJumpSide = 1e-8, kSlopeStep = 1e-5, kJumpTolerance = 1e-12,
+                          kMinJumpGap = 1e-6;
+
   const PeriodicSystem& system_;
   const PeriodicInterpolant& about_;
   int n_;
+  std::vector<double> jumps_;
   long evaluations_ = 0;
   Eigen::VectorXd q_, qdot_, F_, rhs_;
   Eigen::MatrixXd dFdq_, dFdqdot_;
@@ -232,12 +333,15 @@ struct PropagatorSolution {
   std::vector<Eigen::VectorXd> q;  // q(2 pi k / K), k = 0..K
 };
 
+// On K equal intervals, each split at the azimuths `breaks`; q is returned at the K + 1
+// equal ends.
 PropagatorSolution SolveByPropagators(const LinearSamples& Bf, int n, int intervals,
-                                      double accuracy) {
+                                      const std::vector<double>& breaks, double accuracy) {
   PropagatorSolution out;
-  const Propagators p = ComputePropagators(Bf, n, intervals, true);
-  out.floquet.rhs_evaluations = 2L * intervals;
-  out.floquet.steps = intervals;
+  const std::vector<double> ends = IntervalEnds(intervals, breaks);
+  const Propagators p = ComputePropagators(Bf, n, ends, true);
+  out.floquet.rhs_evaluations = 2L * p.intervals();
+  out.floquet.steps = p.intervals();
   out.floquet.transition = p.Monodromy();
   if (!out.floquet.transition.allFinite()) {
     out.floquet.SetFailed(TerminationReason::kNonFinite,
@@ -261,7 +365,17 @@ PropagatorSolution SolveByPropagators(const LinearSamples& Bf, int n, int interv
     return out;
   }
   const Eigen::MatrixXd I_minus_phi = Eigen::MatrixXd::Identity(n, n) - out.floquet.transition;
-  out.q = p.March(Eigen::PartialPivLU<Eigen::MatrixXd>(I_minus_phi).solve(qbar));
+  const std::vector<Eigen::VectorXd> q =
+      p.March(Eigen::PartialPivLU<Eigen::MatrixXd>(I_minus_phi).solve(qbar));
+  // The equal ends among `ends` (IntervalEnds keeps their values exactly).
+  out.q.reserve(intervals + 1);
+  std::size_t i = 0;
+  for (int k = 0; k <= intervals; ++k) {
+    const double node = k == intervals ? 2.0 * kPi : 2.0 * kPi * k / intervals;
+    while (i < ends.size() && ends[i] != node) ++i;
+    ROTORAERO_ASSERT(i < ends.size());
+    out.q.push_back(q[i]);
+  }
   out.status.SetConverged("");
   return out;
 }
@@ -299,7 +413,7 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
     it.iteration = k;
     it.response_change = std::numeric_limits<double>::quiet_NaN();
     it.exponent_change = std::numeric_limits<double>::infinity();
-    Linearization linear(system, current, options.samples);
+    Linearization linear(system, current, options.samples, options.locate_jumps ? stored : 0);
     // Ends the iteration; `failed`, if given, ends the solve with its reason.
     auto finish = [&](const SolverSummary* failed = nullptr, const std::string& context = "") {
       it.model_evaluations = linear.evaluations();
@@ -316,9 +430,11 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
         linear.EvaluateMany(psi, entries);
       };
       auto solve = [&](int K) {
-        it.steps += K;
-        it.function_evaluations += 2L * K;
-        return SolveByPropagators(Bf, n, K, options.propagator_accuracy);
+        PropagatorSolution s =
+            SolveByPropagators(Bf, n, K, linear.jumps(), options.propagator_accuracy);
+        it.steps += s.floquet.steps;
+        it.function_evaluations += s.floquet.rhs_evaluations;
+        return s;
       };
       PropagatorSolution solution;
       if (intervals > 0) {

@@ -53,6 +53,12 @@ struct QuasilinearizationOptions {
   // response at the samples comes from the integrator's dense output). With samples > 0
   // the response uses the same azimuths.
   int response_samples = 128;
+  // Locate the jumps of F along q^k (the model's switching functions, e.g. reversed flow
+  // at each station) and keep the accuracy there: the table interpolates with the jumps
+  // removed and the propagators end intervals at them (docs/solvers.md Eq. P6). Costs two
+  // model evaluations per jump with samples > 0. Without, the tabulation error falls
+  // only like 1/N.
+  bool locate_jumps = true;
   // kIntegrate: Phi^k by `floquet` and the responses by `ode` (Celi & Friedmann).
   // kPropagator: Magnus propagators over B^k, f^k (solve/propagator.h, docs/solvers.md
   // "Propagator method"), B^k and f^k from the table (samples > 0) or from the model at

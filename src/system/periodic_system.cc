@@ -36,6 +36,27 @@ void PeriodicSystem::Evaluate(double psi, const Eigen::VectorXd& q, const Eigen:
   if (dFdqdot) CheckOutput(dFdqdot->rows() == n && dFdqdot->cols() == n, "dF/dq'", n);
 }
 
+void PeriodicSystem::Switches(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                              Eigen::VectorXd* s) const {
+  const int n = size();
+  if (q.size() != n || qdot.size() != n)
+    throw UsageError("PeriodicSystem::Switches: q and q' must have the system's size " +
+                     std::to_string(n) + ", got " + std::to_string(q.size()) + " and " +
+                     std::to_string(qdot.size()));
+  const int m = num_switches();
+  if (m == 0) {
+    s->resize(0);
+    return;
+  }
+  DoSwitches(psi, q, qdot, s);
+  CheckOutput(s->size() == m, "switching functions", n);
+}
+
+void PeriodicSystem::DoSwitches(double, const Eigen::VectorXd&, const Eigen::VectorXd&,
+                                Eigen::VectorXd* s) const {
+  s->resize(0);
+}
+
 void PeriodicSystem::DoEvaluateJacobians(double psi, const Eigen::VectorXd& q,
                                          const Eigen::VectorXd& qdot, Eigen::VectorXd* F,
                                          Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot) const {

@@ -56,6 +56,15 @@ class PeriodicSystem {
   // Labels of the modes, for the Floquet mode identification. Default: none.
   virtual ModeReference Modes() const { return {}; }
 
+  // Switching functions s(psi, q, q'), as CVODE's root functions: along a smooth q(psi),
+  // F and its Jacobians are smooth in psi except where some s_i changes sign (there they
+  // may jump). The tabulated linearization removes those jumps from its interpolation
+  // and the propagators end intervals there (docs/solvers.md Eq. P6). Default: none.
+  virtual int num_switches() const { return 0; }
+  // s (num_switches()) at (psi, q, q'); throws UsageError as Evaluate.
+  void Switches(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                Eigen::VectorXd* s) const;
+
  protected:
   // F(q, q'; psi) into *F (non-null); q and q' have size n.
   virtual void DoEvaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
@@ -65,6 +74,9 @@ class PeriodicSystem {
   virtual void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q,
                                    const Eigen::VectorXd& qdot, Eigen::VectorXd* F,
                                    Eigen::MatrixXd* dFdq, Eigen::MatrixXd* dFdqdot) const;
+  // s into *s (size num_switches()); called only if num_switches() > 0.
+  virtual void DoSwitches(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                          Eigen::VectorXd* s) const;
 };
 
 // A model with analytic or AD Jacobians: its DoEvaluateJacobians, called with both

@@ -324,5 +324,40 @@ TEST(PropagatorMethodTest, TheIterationObserverSeesEveryIteration) {
   EXPECT_EQ(seen.size(), r.history.size());
 }
 
+// IntervalEnds: the K equal ends kept exactly, breaks (taken modulo 2 pi) added between
+// them, a break within 1e-9 of an end or of another break left out.
+TEST(PropagatorTest, IntervalEndsAddTheBreaks) {
+  const std::vector<double> ends =
+      IntervalEnds(4, {1.0, 1.0 + 1e-12, 0.5 * kPi + 1e-10, -1.0, 2.0 * kPi + 2.0});
+  const std::vector<double> expected = {0.0, 1.0, 0.5 * kPi, 2.0, kPi, 1.5 * kPi,
+                                        2.0 * kPi - 1.0, 2.0 * kPi};
+  ASSERT_EQ(ends.size(), expected.size());
+  for (std::size_t i = 0; i < ends.size(); ++i) EXPECT_NEAR(ends[i], expected[i], 1e-15) << i;
+  EXPECT_EQ(ends[2], 2.0 * kPi * 1 / 4);  // exactly, for the stored response
+  EXPECT_EQ(ends.back(), 2.0 * kPi);
+}
+
+// On uneven intervals the Magnus product is still fourth order and exact for constant B:
+// x'' + x = 0 over one period with breaks gives the identity.
+TEST(PropagatorTest, UnevenIntervalsKeepTheMonodromy) {
+  const LinearFunction Bf = [](double, Eigen::MatrixXd* B, Eigen::VectorXd* f) {
+    *B << 0.0, 1.0, -1.0, 0.0;
+    if (f) f->setZero();
+  };
+  const Propagators p = ComputePropagators(
+      [&](const std::vector<double>& psi, Eigen::MatrixXd* e) {
+        e->resize(6, static_cast<Eigen::Index>(psi.size()));
+        Eigen::MatrixXd B(2, 2);
+        Eigen::VectorXd f(2);
+        for (std::size_t j = 0; j < psi.size(); ++j) {
+          Bf(psi[j], &B, &f);
+          e->col(static_cast<Eigen::Index>(j)) << B(0, 0), B(1, 0), B(0, 1), B(1, 1), f;
+        }
+      },
+      2, IntervalEnds(8, {0.3, 2.9, 4.0001}), false);
+  EXPECT_EQ(p.intervals(), 11);
+  EXPECT_LT((p.Monodromy() - Eigen::Matrix2d::Identity()).norm(), 1e-13);
+}
+
 }  // namespace
 }  // namespace rotoraero

@@ -252,5 +252,65 @@ TEST(QuasilinearizationTest, SingularMonodromyIsReportedInAnyScaling) {
   }
 }
 
+// q' = -(1 + chi) q + chi, chi = 1 where the switching function s = sin psi + 1/2 is
+// negative (7 pi / 6 < psi < 11 pi / 6), else 0: B and f jump at both ends. The exponent
+// is the mean of B, -1 - 1/3, and the periodic solution is piecewise exponential.
+class SwitchedDecay : public PeriodicSystemWithJacobians {
+ public:
+  int size() const override { return 1; }
+  int num_switches() const override { return 1; }
+  static constexpr double kA = 7.0 * kPi / 6.0, kB = 11.0 * kPi / 6.0;
+  static double Exact(double psi) {
+    const double e2 = std::exp(-2.0 * (kB - kA)), tail = std::exp(-(2.0 * kPi - kB));
+    const double q0 = tail * 0.5 * (1.0 - e2) / (1.0 - tail * std::exp(-kA) * e2);
+    const double qa = q0 * std::exp(-kA);
+    if (psi <= kA) return q0 * std::exp(-psi);
+    if (psi <= kB) return 0.5 + (qa - 0.5) * std::exp(-2.0 * (psi - kA));
+    return (0.5 + (qa - 0.5) * e2) * std::exp(-(psi - kB));
+  }
+
+ protected:
+  void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd&,
+                           Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
+                           Eigen::MatrixXd* dFdqdot) const override {
+    const double chi = std::sin(psi) + 0.5 < 0.0 ? 1.0 : 0.0;
+    if (F) *F = Eigen::VectorXd::Constant(1, -(1.0 + chi) * q(0) + chi);
+    if (dFdq) *dFdq = Eigen::MatrixXd::Constant(1, 1, -(1.0 + chi));
+    if (dFdqdot) *dFdqdot = Eigen::MatrixXd::Zero(1, 1);
+  }
+  void DoSwitches(double psi, const Eigen::VectorXd&, const Eigen::VectorXd&,
+                  Eigen::VectorXd* s) const override {
+    *s = Eigen::VectorXd::Constant(1, std::sin(psi) + 0.5);
+  }
+};
+
+// The tabulated linearization with its jumps located (docs/solvers.md Eq. P6) is exact
+// to round-off on this piecewise-constant B and f: the jumps are found to 1e-12, the
+// remainder is constant, and the propagators end intervals at the jumps. Without, the
+// trigonometric interpolant of the steps converges only like 1/N.
+TEST(QuasilinearizationTest, JumpsOfTheModelAreLocated) {
+  const SwitchedDecay system;
+  for (bool locate : {true, false}) {
+    QuasilinearizationOptions o;  // the default: propagators over a 64-sample table
+    o.locate_jumps = locate;
+    const QuasilinearizationReport r = SolvePeriodicResponse(system, o);
+    ASSERT_TRUE(r.converged()) << r.FullReport();
+    ASSERT_EQ(r.floquet.exponents.size(), 1u);
+    const double exponent_error = std::abs(r.floquet.exponents[0].zeta + 4.0 / 3.0);
+    double q_error = 0.0;
+    for (int i = 0; i < 64; ++i) {
+      const double psi = 2.0 * kPi * i / 64.0;
+      q_error = std::max(q_error, std::abs(r.q(psi)(0) - SwitchedDecay::Exact(psi)));
+    }
+    if (locate) {
+      EXPECT_LT(exponent_error, 1e-10);
+      EXPECT_LT(q_error, 1e-9);
+    } else {
+      EXPECT_GT(exponent_error, 1e-4);
+      EXPECT_GT(q_error, 1e-4);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace rotoraero
