@@ -229,9 +229,8 @@ std::vector<Eigen::VectorXd> Propagators::March(const Eigen::VectorXd& q0) const
 Propagators ComputePropagators(const LinearSamples& Bf, int n, const std::vector<double>& ends,
                                bool forced) {
   ROTORAERO_ASSERT(n > 0 && ends.size() >= 2);
-  return WithSize(n, [&](auto size) {
-    return PropagatorsOfSize<decltype(size)::value>(Bf, n, ends, forced);
-  });
+  return WithSize(
+      n, [&](auto size) { return PropagatorsOfSize<decltype(size)::value>(Bf, n, ends, forced); });
 }
 
 Propagators ComputePropagators(const LinearSamples& Bf, int n, int intervals, bool forced) {
@@ -251,9 +250,9 @@ std::vector<double> IntervalEnds(int intervals, const std::vector<double>& break
     if (std::abs(b - 2.0 * kPi * k / intervals) > min_gap) ends.push_back(b);
   }
   std::sort(ends.begin(), ends.end());
-  ends.erase(std::unique(ends.begin(), ends.end(),
-                         [&](double a, double b) { return b - a <= min_gap; }),
-             ends.end());
+  ends.erase(
+      std::unique(ends.begin(), ends.end(), [&](double a, double b) { return b - a <= min_gap; }),
+      ends.end());
   return ends;
 }
 

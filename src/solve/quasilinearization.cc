@@ -100,22 +100,55 @@ class Linearization {
       for (Eigen::Index c = 0; c < c_count; ++c) {
         jumps.col(c).setZero();
         slope_jumps.col(c).setZero();
+        // q^k's own kink from the last iteration's jump nearby (Eq. P7): the one-sided
+        // evaluations start beyond both, so none straddles it.
+        double lo = jumps_[c], hi = jumps_[c];
+        for (double kink : about_.jump_azimuths()) {
+          double d = kink - jumps_[c];
+          d -= 2.0 * kPi * std::round(d / (2.0 * kPi));
+          if (std::abs(d) < kKinkMatch) {
+            lo = std::min(lo, jumps_[c] + d);
+            hi = std::max(hi, jumps_[c] + d);
+          }
+        }
         for (int side : {1, -1}) {
           // The slope's step stays on this side of the neighbouring jump.
           const double step =
               std::min(kSlopeStep, 0.25 * Gap(jumps_, static_cast<std::size_t>(c), side));
-          entries_at(jumps_[c] + side * kJumpSide, &near);
-          entries_at(jumps_[c] + side * (kJumpSide + step), &far);
+          const double from = side > 0 ? hi : lo;
+          entries_at(from + side * kJumpSide, &near);
+          entries_at(from + side * (kJumpSide + step), &far);
           jumps.col(c) += side * near;
           slope_jumps.col(c) += (far - near) / step;
         }
       }
       table_ = PeriodicInterpolant(table, jumps_, jumps, slope_jumps);
+      jump_values_ = jumps;
     }
   }
 
   // Where F may jump along q^k: the sign changes of the model's switching functions.
   const std::vector<double>& jumps() const { return jumps_; }
+
+  // The solution q of q' = B q + f from its equally spaced samples, interpolated with the
+  // jumps of its rate where B and f jump, [q'] = [B] q(psi_c) + [f] (Eq. P7); q(psi_c)
+  // from the interpolant, refined once. Without tabulated jumps: the plain interpolant.
+  PeriodicInterpolant Response(const Eigen::MatrixXd& samples) const {
+    PeriodicInterpolant q(samples);
+    const auto c_count = static_cast<Eigen::Index>(jumps_.size());
+    if (c_count == 0 || jump_values_.cols() != c_count) return q;
+    Eigen::MatrixXd rate_jumps(n_, c_count);
+    Eigen::VectorXd at;
+    for (int pass = 0; pass < 2; ++pass) {
+      for (Eigen::Index c = 0; c < c_count; ++c) {
+        q.Evaluate(jumps_[c], &at, nullptr);
+        const Eigen::Map<const Eigen::MatrixXd> dB(jump_values_.col(c).data(), n_, n_);
+        rate_jumps.col(c) = dB * at + jump_values_.col(c).tail(n_);
+      }
+      q = PeriodicInterpolant(samples, jumps_, Eigen::MatrixXd::Zero(n_, c_count), rate_jumps);
+    }
+    return q;
+  }
 
   void Evaluate(double psi, Eigen::MatrixXd* B, Eigen::VectorXd* f) {
     if (table_.empty()) return Direct(psi, B, f);
@@ -240,7 +273,7 @@ class Linearization {
   // One-sided evaluations of a jump at psi_c are at psi_c +- kJumpSide and, for the slopes,
   // kSlopeStep further; the jump is located to kJumpTolerance.
   static constexpr double kJumpSide = 1e-8, kSlopeStep = 1e-5, kJumpTolerance = 1e-12,
-                          kMinJumpGap = 1e-6;
+                          kMinJumpGap = 1e-6, kKinkMatch = 1e-3;
 
   const PeriodicSystem& system_;
   const PeriodicInterpolant& about_;
@@ -251,6 +284,7 @@ class Linearization {
   Eigen::MatrixXd dFdq_, dFdqdot_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   PeriodicInterpolant table_;
+  Eigen::MatrixXd jump_values_;  // the jumps of [vec(B); f] at jumps_ (samples > 0)
   Eigen::VectorXd entries_;
   Eigen::MatrixXd B_;  // work of EvaluateMany with samples = 0
   Eigen::VectorXd f_;
@@ -520,7 +554,7 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
 
       for (int j = 0; j < stored; ++j) samples.col(j) = next.x[j];
     }
-    PeriodicInterpolant response(samples);
+    PeriodicInterpolant response = linear.Response(samples);
     it.response_change = RelativeChange(response, current, options.ode.tolerance);
     if (!report.history.empty()) {
       it.exponent_change = ExponentChange(floquet.exponents, report.history.back().exponents);

@@ -37,8 +37,7 @@ TEST(BladeSwitchesTest, UndeformedBladeGivesTheRigidTangentialVelocity) {
   int reversed = 0;
   for (double psi : {0.0, 1.0, 3.5, 1.5 * kPi, 5.5}) {
     sys->Switches(psi, zero, zero, &u_T);
-    const double theta =
-        (8.0 + 1.0 * std::cos(psi) - 3.0 * std::sin(psi)) * kDegToRad;
+    const double theta = (8.0 + 1.0 * std::cos(psi) - 3.0 * std::sin(psi)) * kDegToRad;
     for (int g = 0; g < mesh.num_stations(); ++g) {
       const double x = mesh.root_offset() + mesh.stations()[g].x;
       EXPECT_NEAR(u_T(g), (x + 0.3 * std::sin(psi)) * std::cos(theta), 1e-14) << psi << " " << g;

@@ -56,8 +56,7 @@ double PiecewiseError(int N, bool jumps, bool slopes) {
   J << 1.0 + 0.5 * std::sin(kA), -(1.0 + 0.5 * std::sin(kB));
   D << 0.5 * std::cos(kA), -0.5 * std::cos(kB);
   const PeriodicInterpolant p =
-      jumps ? PeriodicInterpolant(samples, {kA, kB - 2.0 * kPi}, J,
-                                  slopes ? D : Eigen::MatrixXd())
+      jumps ? PeriodicInterpolant(samples, {kA, kB - 2.0 * kPi}, J, slopes ? D : Eigen::MatrixXd())
             : PeriodicInterpolant(samples);
   double worst = 0.0;
   Eigen::VectorXd x;
@@ -104,8 +103,7 @@ TEST(PeriodicInterpolantTest, JumpTermsAreExactOnASawtooth) {
   for (double psi : {0.3, 0.999, 1.001, 2.5, 3.99, 4.01, 6.0, 7.5}) {
     p.Evaluate(psi, &v, &vdot);
     EXPECT_NEAR(v(0), x(psi), 1e-13) << psi;
-    EXPECT_NEAR(vdot(0), -2.0 / (2.0 * kPi) + 3.0 * PeriodicInterpolant::Sawtooth(psi - 4.0),
-                1e-13)
+    EXPECT_NEAR(vdot(0), -2.0 / (2.0 * kPi) + 3.0 * PeriodicInterpolant::Sawtooth(psi - 4.0), 1e-13)
         << psi;
   }
   EXPECT_DOUBLE_EQ(PeriodicInterpolant::Sawtooth(0.0), 0.5);

@@ -329,8 +329,8 @@ TEST(PropagatorMethodTest, TheIterationObserverSeesEveryIteration) {
 TEST(PropagatorTest, IntervalEndsAddTheBreaks) {
   const std::vector<double> ends =
       IntervalEnds(4, {1.0, 1.0 + 1e-12, 0.5 * kPi + 1e-10, -1.0, 2.0 * kPi + 2.0});
-  const std::vector<double> expected = {0.0, 1.0, 0.5 * kPi, 2.0, kPi, 1.5 * kPi,
-                                        2.0 * kPi - 1.0, 2.0 * kPi};
+  const std::vector<double> expected = {0.0, 1.0,       0.5 * kPi,       2.0,
+                                        kPi, 1.5 * kPi, 2.0 * kPi - 1.0, 2.0 * kPi};
   ASSERT_EQ(ends.size(), expected.size());
   for (std::size_t i = 0; i < ends.size(); ++i) EXPECT_NEAR(ends[i], expected[i], 1e-15) << i;
   EXPECT_EQ(ends[2], 2.0 * kPi * 1 / 4);  // exactly, for the stored response

@@ -286,8 +286,9 @@ class SwitchedDecay : public PeriodicSystemWithJacobians {
 
 // The tabulated linearization with its jumps located (docs/solvers.md Eq. P6) is exact
 // to round-off on this piecewise-constant B and f: the jumps are found to 1e-12, the
-// remainder is constant, and the propagators end intervals at the jumps. Without, the
-// trigonometric interpolant of the steps converges only like 1/N.
+// remainder is constant, and the propagators end intervals at the jumps; the response,
+// whose rate jumps there, is interpolated with those jumps (Eq. P7). Without, the
+// trigonometric interpolants of the steps and kinks converge only like 1/N.
 TEST(QuasilinearizationTest, JumpsOfTheModelAreLocated) {
   const SwitchedDecay system;
   for (bool locate : {true, false}) {
@@ -297,17 +298,23 @@ TEST(QuasilinearizationTest, JumpsOfTheModelAreLocated) {
     ASSERT_TRUE(r.converged()) << r.FullReport();
     ASSERT_EQ(r.floquet.exponents.size(), 1u);
     const double exponent_error = std::abs(r.floquet.exponents[0].zeta + 4.0 / 3.0);
-    double q_error = 0.0;
+    double q_error = 0.0, between = 0.0;
     for (int i = 0; i < 64; ++i) {
       const double psi = 2.0 * kPi * i / 64.0;
       q_error = std::max(q_error, std::abs(r.q(psi)(0) - SwitchedDecay::Exact(psi)));
+      const double mid = psi + kPi / 64.0;  // between the stored samples
+      between = std::max(between, std::abs(r.q(mid)(0) - SwitchedDecay::Exact(mid)));
     }
     if (locate) {
       EXPECT_LT(exponent_error, 1e-10);
       EXPECT_LT(q_error, 1e-9);
+      // The stored response with its rate's jumps (Eq. P7): a C1 remainder, measured
+      // 3.9e-4 between the samples against 1.4e-2 without.
+      EXPECT_LT(between, 1e-3) << between;
     } else {
       EXPECT_GT(exponent_error, 1e-4);
       EXPECT_GT(q_error, 1e-4);
+      EXPECT_GT(between, 1e-2);
     }
   }
 }
