@@ -117,7 +117,7 @@ void AnalyzeElastic(const Case& c, const Structure& s, double mu, const Analysis
       system->set_operating_point(OperatingPointOf(x, mu, c.inflow));
       CoupledEvaluation e;
       e.response = SolvePeriodicResponse(*system, qo, warm);
-      if (ResponseConverged(e.response)) {
+      if (e.response.converged()) {
         e.loads = ElasticBladeHubLoads(*system, ResponseOf(e.response), c.rotor.blades);
         std::tie(e.flap1c, e.flap1s) =
             FirstHarmonics([&](double psi) { return rw.dot(e.response.q(psi).head(n)); });
@@ -224,7 +224,7 @@ void AnalyzeRigid(const Case& c, double mu, AnalysisResult* out) {
       RigidFlap sys(RigidFlapParametersOf(at, controls(x)));
       CoupledEvaluation e;
       e.response = SolvePeriodicResponse(sys, qo, warm);
-      if (ResponseConverged(e.response)) {
+      if (e.response.converged()) {
         e.loads = RigidFlapHubLoads(sys, c.rotor, ResponseOf(e.response));
         std::tie(e.flap1c, e.flap1s) =
             FirstHarmonics([&](double psi) { return e.response.q(psi)(0); });

@@ -55,7 +55,7 @@ class ResponseTrimEquations : public TrimEquations {
 
   TrimVector Residual(const TrimVector& x) const override {
     CoupledEvaluation e = solve_(x, have_warm_ ? &warm_ : nullptr);
-    if (!ResponseConverged(e.response)) {
+    if (!e.response.converged()) {
       failure_ = "the periodic response at theta0 " + Num(x(kTrimTheta0) * kRadToDeg) +
                  " theta1c " + Num(x(kTrimTheta1c) * kRadToDeg) + " theta1s " +
                  Num(x(kTrimTheta1s) * kRadToDeg) + " deg, lambda " + Num(x(kTrimLambda)) + ": " +
@@ -147,17 +147,13 @@ TrimResult TrimCase(const Case& c, const Structure& s, double mu) {
   return RigidTrim(c, rotor, mu);
 }
 
-// An evaluation of a response trim needs the response only: accepted once the response
-// has converged, even if the exponents (which may jump where a pair locks at j/2 per rev,
-// e.g. flap1 in hover) have not.
-bool ResponseConverged(const QuasilinearizationReport& r) {
-  return r.converged() || (!r.history.empty() && !r.response.empty() &&
-                           r.history.back().response_change < kCoupledResponseTolerance);
-}
-
+// An evaluation of a response trim needs the response only: it stops once the response
+// has converged, whatever the exponents (which may jump where a pair locks at j/2 per
+// rev, e.g. flap1 in hover) do.
 QuasilinearizationOptions CoupledResponseOptions(const SolutionOptions& s) {
   QuasilinearizationOptions o = QuasilinearizationOptionsFrom(s);
   o.tolerance = std::min(o.tolerance, kCoupledResponseTolerance);
+  o.response_only = true;
   return o;
 }
 

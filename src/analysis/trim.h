@@ -54,11 +54,8 @@ struct CoupledEvaluation {
 using CoupledSolve =
     std::function<CoupledEvaluation(const TrimVector& x, const PeriodicInterpolant* warm)>;
 
-// An evaluation of a response trim needs the response only: accepted once the response
-// has converged, even if the exponents have not.
-bool ResponseConverged(const QuasilinearizationReport& r);
-
-// The quasilinearization options of a response trim's evaluations.
+// The quasilinearization options of a response trim's evaluations: the case's, to a
+// response change of at most 1e-5, converged on the response alone.
 QuasilinearizationOptions CoupledResponseOptions(const SolutionOptions& s);
 
 // The mean hub loads of a rotor as the trim equations take them.

@@ -411,8 +411,8 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
     }
     report.floquet = std::move(floquet);
     report.response = std::move(response);
-    bool converged =
-        it.response_change < options.tolerance && it.exponent_change < options.tolerance;
+    bool converged = it.response_change < options.tolerance &&
+                     (options.response_only || it.exponent_change < options.tolerance);
     // Predictive stop (docs/solvers.md, "Stopping test"): skip the confirming iteration
     // when the next changes predicted from the quadratic convergence are far below the
     // tolerance.

@@ -43,6 +43,11 @@ struct QuasilinearizationOptions {
   // convergence (response d_k^2 / d_{k-1}, exponents e_k d_k / d_{k-1}) are below
   // tolerance / 10 (docs/solvers.md, "Stopping test"). Meant for the propagator method.
   bool predictive_stop = true;
+  // Converged when the response change alone is below `tolerance`, whatever the
+  // exponents do: for the evaluations of a response trim, which need the response and
+  // not its stability (analysis/trim.h). The exponents reported are then those of the
+  // last linearization, not converged.
+  bool response_only = false;
   // Linearization samples per period. 0: the model and its Jacobians are evaluated at
   // every azimuth the integrator asks for, as Celi & Friedmann do. N >= 8: B^k and f^k
   // are evaluated at N equally spaced azimuths and interpolated trigonometrically
