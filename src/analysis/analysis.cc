@@ -111,6 +111,7 @@ void AnalyzeElastic(const Case& c, const Structure& s, double mu, const Analysis
   const double tip = mesh.length();
   const int n = system->num_coordinates();
   const Eigen::RowVectorXd rw = mesh.FieldRow(kW, tip) * system->basis();
+  PeriodicInterpolant trimmed;  // a response trim's last response, at the trim
   if (c.trim.type != TrimType::kPropulsive) {
     const QuasilinearizationOptions qo = CoupledResponseOptions(c.solution);
     const CoupledSolve solve = [&](const TrimVector& x, const PeriodicInterpolant* warm) {
@@ -124,13 +125,14 @@ void AnalyzeElastic(const Case& c, const Structure& s, double mu, const Analysis
       }
       return e;
     };
-    TrimResult t = InPhase(Phase::kTrim, [&] { return ResponseTrim(c, mu, start, solve, air); });
+    TrimResult t = InPhase(Phase::kTrim, [&] { return ResponseTrim(c, mu, start, solve, air, &trimmed); });
     if (!TakeTrim(std::move(t), mu, c.inflow, &r)) return;
   }
-  // The reported response and exponents: the case's own solution options, as any analysis.
+  // The reported response and exponents: the case's own solution options, as any
+  // analysis; after a response trim from its last response (docs/theory.md, "Trim types").
   system->set_operating_point(r.point);
   r.response = InPhase(Phase::kSolver, [&] {
-    return SolvePeriodicResponse(*system, QuasilinearizationOptionsFrom(c.solution));
+    return SolvePeriodicResponse(*system, QuasilinearizationOptionsFrom(c.solution), &trimmed);
   });
   if (!r.response.converged()) r.failure = "quasilinearization: " + r.response.message;
 
@@ -209,7 +211,9 @@ void AnalyzeRigid(const Case& c, double mu, AnalysisResult* out) {
       return RigidTrim(c, RigidBladeRotorFromCase(rotor, c.model.flap_frequency), mu);
     });
     if (!TakeTrim(std::move(trim), mu, c.inflow, &r)) return;
-  } else {
+  }
+  PeriodicInterpolant trimmed;  // a response trim's last response, at the trim
+  if (c.trim.type != TrimType::kPropulsive) {
     TrimVector start;
     if (c.trim.type == TrimType::kFixed) {
       start = ResponseTrimStart(c, mu, nullptr, TrimVector::Zero());
@@ -231,12 +235,12 @@ void AnalyzeRigid(const Case& c, double mu, AnalysisResult* out) {
       }
       return e;
     };
-    TrimResult t = InPhase(Phase::kTrim, [&] { return ResponseTrim(c, mu, start, solve, air); });
+    TrimResult t = InPhase(Phase::kTrim, [&] { return ResponseTrim(c, mu, start, solve, air, &trimmed); });
     if (!TakeTrim(std::move(t), mu, c.inflow, &r)) return;
   }
   RigidFlap system(RigidFlapParametersOf(at, controls(r.trim.x())));
   r.response = InPhase(Phase::kSolver, [&] {
-    return SolvePeriodicResponse(system, QuasilinearizationOptionsFrom(c.solution));
+    return SolvePeriodicResponse(system, QuasilinearizationOptionsFrom(c.solution), &trimmed);
   });
   if (!r.response.converged()) r.failure = "quasilinearization: " + r.response.message;
   r.reference = system.Modes();

@@ -63,6 +63,7 @@ class ResponseTrimEquations : public TrimEquations {
       return TrimVector::Constant(std::numeric_limits<double>::quiet_NaN());
     }
     warm_ = e.response.response;
+    warm_x_ = x;
     have_warm_ = true;
     return rows_(x, e);
   }
@@ -87,11 +88,16 @@ class ResponseTrimEquations : public TrimEquations {
   Rows rows_;
   std::array<bool, kTrimSize> pinned_;
   mutable PeriodicInterpolant warm_;
+  mutable TrimVector warm_x_ = TrimVector::Zero();
   mutable std::string failure_;
 
  public:
   // The last evaluation that failed ("" if none).
   const std::string& failure() const { return failure_; }
+  // The response of the last good evaluation if it was at x, else empty.
+  PeriodicInterpolant ResponseAt(const TrimVector& x) const {
+    return have_warm_ && warm_x_ == x ? warm_ : PeriodicInterpolant();
+  }
 
  private:
   mutable bool have_warm_ = false;
@@ -167,7 +173,7 @@ HubLoads MeanLoads(const RotorHubLoads& h) {
 // The trims of the analysed model itself (trim.type coupled, wind-tunnel, fixed) from
 // the unknowns `initial` (for fixed: the given controls).
 TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
-                        const CoupledSolve& solve, bool air) {
+                        const CoupledSolve& solve, bool air, PeriodicInterpolant* response) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double ct_target = c.rotor.thrust_coefficient;
   const std::optional<double> lambda_given =
@@ -227,6 +233,7 @@ TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
   t = SolveTrim(equations, initial, options);
   if (!t.converged() && !equations.failure().empty())
     t.message += " (last failed evaluation: " + equations.failure() + ")";
+  if (response) *response = equations.ResponseAt(t.x());
   return t;
 }
 

@@ -63,8 +63,11 @@ HubLoads MeanLoads(const RotorHubLoads& h);
 
 // The trims of the analysed model itself (trim.type coupled, wind-tunnel, fixed) from
 // the unknowns `initial` (for fixed: the given controls); `air`: the model has air.
+// `response`, if given, receives the trim's last response if it is at the returned
+// unknowns (empty otherwise): the start of the reported response.
 TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
-                        const CoupledSolve& solve, bool air);
+                        const CoupledSolve& solve, bool air,
+                        PeriodicInterpolant* response = nullptr);
 
 // The unknowns a response trim starts from: the rigid trim where it converged (coupled,
 // wind-tunnel), the case's [controls] over them; for wind-tunnel and fixed the given
