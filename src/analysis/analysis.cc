@@ -125,7 +125,8 @@ void AnalyzeElastic(const Case& c, const Structure& s, double mu, const Analysis
       }
       return e;
     };
-    TrimResult t = InPhase(Phase::kTrim, [&] { return ResponseTrim(c, mu, start, solve, air, &trimmed); });
+    TrimResult t =
+        InPhase(Phase::kTrim, [&] { return ResponseTrim(c, mu, start, solve, air, &trimmed); });
     if (!TakeTrim(std::move(t), mu, c.inflow, &r)) return;
   }
   // The reported response and exponents: the case's own solution options, as any
@@ -235,7 +236,8 @@ void AnalyzeRigid(const Case& c, double mu, AnalysisResult* out) {
       }
       return e;
     };
-    TrimResult t = InPhase(Phase::kTrim, [&] { return ResponseTrim(c, mu, start, solve, air, &trimmed); });
+    TrimResult t =
+        InPhase(Phase::kTrim, [&] { return ResponseTrim(c, mu, start, solve, air, &trimmed); });
     if (!TakeTrim(std::move(t), mu, c.inflow, &r)) return;
   }
   RigidFlap system(RigidFlapParametersOf(at, controls(r.trim.x())));

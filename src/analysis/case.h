@@ -49,6 +49,10 @@ enum class TrimType {
   kWindTunnel,  // given shaft angle: thrust and zero first-harmonic flapping (Eq. (A27))
 };
 
+// The finite differences of Broyden's Jacobians of the response trims (docs/theory.md,
+// "Trim types"); Newton's are always central.
+enum class TrimDifferences { kForward, kCentral };
+
 // [trim]
 struct TrimOptions {
   TrimType type = TrimType::kPropulsive;
@@ -57,6 +61,7 @@ struct TrimOptions {
   // The response trims' (coupled, wind-tunnel, fixed) Jacobian updates; the rigid-blade
   // and propulsive trims always evaluate theirs (cheap).
   TrimJacobian jacobian = TrimJacobian::kBroyden;
+  TrimDifferences differences = TrimDifferences::kCentral;
 };
 
 enum class ModelType { kElasticBlade, kRigidFlap };

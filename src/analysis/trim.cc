@@ -50,8 +50,9 @@ constexpr double kResponseTrimTolerance = 1e-9;
 class ResponseTrimEquations : public TrimEquations {
  public:
   using Rows = std::function<TrimVector(const TrimVector& x, const CoupledEvaluation& e)>;
-  ResponseTrimEquations(CoupledSolve solve, Rows rows, std::array<bool, kTrimSize> pinned)
-      : solve_(std::move(solve)), rows_(std::move(rows)), pinned_(pinned) {}
+  ResponseTrimEquations(CoupledSolve solve, Rows rows, std::array<bool, kTrimSize> pinned,
+                        bool forward)
+      : solve_(std::move(solve)), rows_(std::move(rows)), pinned_(pinned), forward_(forward) {}
 
   TrimVector Residual(const TrimVector& x) const override {
     CoupledEvaluation e = solve_(x, have_warm_ ? &warm_ : nullptr);
@@ -68,7 +69,14 @@ class ResponseTrimEquations : public TrimEquations {
     return rows_(x, e);
   }
 
-  TrimMatrix Jacobian(const TrimVector& x) const override {
+  TrimMatrix Jacobian(const TrimVector& x) const override { return Differences(x, nullptr); }
+  TrimMatrix JacobianAt(const TrimVector& x, const TrimVector& r) const override {
+    return Differences(x, forward_ ? &r : nullptr);
+  }
+
+ private:
+  // Central differences, or forward ones from r = R(x) if given.
+  TrimMatrix Differences(const TrimVector& x, const TrimVector* r) const {
     TrimMatrix j = TrimMatrix::Zero();
     for (int c = 0; c < kTrimSize; ++c) {
       if (pinned_[c]) {
@@ -77,16 +85,20 @@ class ResponseTrimEquations : public TrimEquations {
       }
       TrimVector xp = x, xm = x;
       xp(c) += kCoupledStep;
-      xm(c) -= kCoupledStep;
-      j.col(c) = (Residual(xp) - Residual(xm)) / (2.0 * kCoupledStep);
+      if (r) {
+        j.col(c) = (Residual(xp) - *r) / kCoupledStep;
+      } else {
+        xm(c) -= kCoupledStep;
+        j.col(c) = (Residual(xp) - Residual(xm)) / (2.0 * kCoupledStep);
+      }
     }
     return j;
   }
 
- private:
   CoupledSolve solve_;
   Rows rows_;
   std::array<bool, kTrimSize> pinned_;
+  bool forward_;
   mutable PeriodicInterpolant warm_;
   mutable TrimVector warm_x_ = TrimVector::Zero();
   mutable std::string failure_;
@@ -225,7 +237,9 @@ TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
     t.SetConverged(air ? "fixed controls and inflow" : "fixed controls, no air");
     return t;
   }
-  const ResponseTrimEquations equations(solve, rows, pinned);
+  const bool forward =
+      c.trim.jacobian == TrimJacobian::kBroyden && c.trim.differences == TrimDifferences::kForward;
+  const ResponseTrimEquations equations(solve, rows, pinned, forward);
   TrimSolverOptions options = TrimSolverOptionsFrom(c.trim);
   options.tolerance = std::max(options.tolerance, kResponseTrimTolerance);
   options.name = name;

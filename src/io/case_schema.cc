@@ -434,10 +434,19 @@ std::vector<CaseKey> MakeCaseKeys() {
               [](auto& c) -> auto& { return c.trim.jacobian; },
               {{"broyden", TrimJacobian::kBroyden}, {"newton", TrimJacobian::kNewton}}))
           .Doc("the Jacobian of the response trims (`coupled`, `wind-tunnel`, `fixed`): "
-               "`\"broyden\"`: central differences (10 responses), then Broyden's rank-one "
-               "updates while their steps halve the residual; `\"newton\"`: central "
+               "`\"broyden\"`: finite differences (`trim.differences`), then Broyden's "
+               "rank-one updates while their steps halve the residual; `\"newton\"`: central "
                "differences at every step. The rigid-blade trims always evaluate theirs. "
                "docs/theory.md, \"Trim types\""),
+      Row("trim.differences",
+          EnumMember<TrimDifferences>(
+              [](auto& c) -> auto& { return c.trim.differences; },
+              {{"central", TrimDifferences::kCentral}, {"forward", TrimDifferences::kForward}}))
+          .Doc("the finite differences of the response trims' Jacobians with `trim.jacobian "
+               "= \"broyden\"`: `\"central\"` (10 responses for the coupled trim), "
+               "`\"forward\"` from the residual already known (5 responses; may end at a "
+               "different point within the trim tolerance, or find a solution central's path "
+               "misses). Newton's are always central. docs/theory.md, \"Trim types\""),
       // [controls]
       Row("controls.theta0_deg", Member([](auto& c) -> auto& { return c.controls.theta0_deg; }))
           .Unit("deg")

@@ -109,7 +109,7 @@ TrimResult SolveTrim(const TrimEquations& equations, const TrimVector& initial,
       }
     }
     ++result.jacobian_evaluations;
-    j = equations.Jacobian(x);
+    j = equations.JacobianAt(x, r);
     if (!j.allFinite()) {
       result.SetFailed(
           TerminationReason::kNonFinite,

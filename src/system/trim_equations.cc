@@ -14,4 +14,8 @@ TrimMatrix TrimEquations::Jacobian(const TrimVector& x) const {
   return j;
 }
 
+TrimMatrix TrimEquations::JacobianAt(const TrimVector& x, const TrimVector& /*r*/) const {
+  return Jacobian(x);
+}
+
 }  // namespace rotoraero

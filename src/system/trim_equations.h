@@ -39,6 +39,9 @@ class TrimEquations {
   virtual TrimVector Residual(const TrimVector& x) const = 0;
   // dR/dx; default: central differences, (R(x + h e_j) - R(x - h e_j)) / (2 h).
   virtual TrimMatrix Jacobian(const TrimVector& x) const;
+  // dR/dx where R(x) = r is known (the solver's call): default Jacobian(x); equations
+  // may use r, e.g. for forward differences.
+  virtual TrimMatrix JacobianAt(const TrimVector& x, const TrimVector& r) const;
 
  private:
   double fd_step_;

@@ -8,6 +8,7 @@
 #include "analysis/analysis.h"
 #include "core/constants.h"
 #include "io/case_reader.h"
+#include "solve/quasilinearization.h"
 
 namespace rotoraero {
 namespace {
@@ -31,6 +32,65 @@ TEST(CoupledTrimTest, StiffInplaneBladeMeetsTheTargetsWithItsOwnHubLoads) {
   ASSERT_TRUE(r.rigid_trim.converged());
   EXPECT_GT(r.trim.theta0, r.rigid_trim.theta0);
   EXPECT_GE(r.trim.residual_history.size(), 2u);
+}
+
+// The quasilinearization iterations of each periodic response of an analysis, in order.
+struct Responses {
+  std::vector<std::vector<QuasilinearizationIteration>> runs;
+  ScopedIterationObserver observer{[this](const QuasilinearizationIteration& it) {
+    if (it.iteration == 0) runs.emplace_back();
+    runs.back().push_back(it);
+  }};
+  long Iterations() const {
+    long n = 0;
+    for (const auto& r : runs) n += static_cast<long>(r.size());
+    return n;
+  }
+};
+
+// The responses of a response trim: each evaluation stops once its response has settled
+// (change < 1e-5), whatever its exponents do, and the reported response starts from the
+// trim's last one, so it takes fewer iterations than the first response, which started
+// from the rigid blade. Forward differences (trim.differences) save 5 responses per
+// Jacobian and end within the trim tolerance of the central ones.
+TEST(CoupledTrimTest, ResponsesDoOnlyWhatTheTrimNeeds) {
+  const std::vector<std::string> sets = {"trim.type=coupled", "solution.modes=6"};
+  const Case c = LoadCase(std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml", sets);
+  const Structure s = BuildStructure(c);
+  Responses central;
+  const AnalysisResult r = Analyze(c, s, 0.3);
+  ASSERT_TRUE(r.ok()) << r.failure;
+  EXPECT_LE(r.trim.residual_history.back(), 1e-9);
+  // The trim's responses, then the reported one.
+  const auto& runs = central.runs;
+  ASSERT_EQ(runs.size(), static_cast<std::size_t>(r.trim.residual_evaluations +
+                                                  10 * r.trim.jacobian_evaluations + 1));
+  bool exponents_unsettled = false;
+  for (std::size_t k = 0; k + 1 < runs.size(); ++k) {
+    EXPECT_LT(runs[k].back().response_change, 1e-5) << "response " << k;
+    exponents_unsettled |= !(runs[k].back().exponent_change < c.solution.ql_tolerance);
+  }
+  EXPECT_TRUE(exponents_unsettled) << "no evaluation stopped before its exponents settled";
+  ASSERT_TRUE(r.response.converged()) << r.response.message;
+  EXPECT_EQ(static_cast<std::size_t>(r.response.iterations()), runs.back().size());
+  EXPECT_LT(r.response.iterations(), static_cast<int>(runs.front().size()));
+  EXPECT_LE(r.response.iterations(), 2);
+
+  Case f = c;
+  f.trim.differences = TrimDifferences::kForward;
+  Responses forward;
+  const AnalysisResult rf = Analyze(f, s, 0.3);
+  ASSERT_TRUE(rf.ok()) << rf.failure;
+  EXPECT_LE(rf.trim.residual_history.back(), 1e-9);
+  EXPECT_EQ(forward.runs.size(), static_cast<std::size_t>(rf.trim.residual_evaluations +
+                                                          5 * rf.trim.jacobian_evaluations + 1));
+  EXPECT_LT(forward.runs.size(), runs.size());
+  EXPECT_LT(forward.Iterations(), central.Iterations());
+  EXPECT_LT((rf.trim.x() - r.trim.x()).cwiseAbs().maxCoeff(), 1e-6);
+  RecordProperty("central_responses", static_cast<int>(runs.size()));
+  RecordProperty("central_iterations", static_cast<int>(central.Iterations()));
+  RecordProperty("forward_responses", static_cast<int>(forward.runs.size()));
+  RecordProperty("forward_iterations", static_cast<int>(forward.Iterations()));
 }
 
 // A response that fails to converge (here: 2 quasilinearization iterations allowed) stops

@@ -191,6 +191,14 @@ TEST(TrimTypesTest, TrimJacobianIsValidated) {
     EXPECT_NE(m.find("trim.jacobian"), std::string::npos) << m;
     EXPECT_NE(m.find("broyden"), std::string::npos) << m;
   }
+  try {
+    LoadCase(CasePath("rigid-flap"), {"trim.differences=backward"});
+    ADD_FAILURE() << "accepted trim.differences=backward";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("trim.differences"), std::string::npos) << m;
+    EXPECT_NE(m.find("forward"), std::string::npos) << m;
+  }
 }
 
 void ExpectKeyError(const std::string& name, const std::vector<std::string>& sets,

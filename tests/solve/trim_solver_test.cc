@@ -69,6 +69,33 @@ TEST(TrimSolverTest, BroydenNeedsFewerEvaluationsThanNewton) {
   EXPECT_NE(b.message.find("(Broyden, "), std::string::npos) << b.message;
 }
 
+// The solver hands JacobianAt the residual it already has at x (for forward differences):
+// equations that difference forward from it converge as central ones do, with 5 instead
+// of 10 residuals per Jacobian.
+TEST(TrimSolverTest, JacobianAtGetsTheResidualAtX) {
+  class Forward : public Textbook {
+   public:
+    TrimMatrix JacobianAt(const TrimVector& x, const TrimVector& r) const override {
+      EXPECT_EQ(r, Residual(x));
+      --calls;  // the check's own call
+      TrimMatrix j;
+      for (int c = 0; c < kTrimSize; ++c) {
+        TrimVector xp = x;
+        xp(c) += 1e-7;
+        j.col(c) = (Residual(xp) - r) / 1e-7;
+      }
+      return j;
+    }
+  };
+  for (TrimJacobian jac : {TrimJacobian::kNewton, TrimJacobian::kBroyden}) {
+    const Forward eq;
+    const TrimResult t = SolveTrim(eq, Start(), {.tolerance = 1e-12, .jacobian = jac});
+    ASSERT_TRUE(t.converged()) << t.message;
+    EXPECT_LT((t.x() - Root()).cwiseAbs().maxCoeff(), 1e-11) << t.x().transpose();
+    EXPECT_EQ(t.residual_evaluations + 5 * t.jacobian_evaluations, eq.calls);
+  }
+}
+
 // A linear system: Newton and Broyden take the exact step at once.
 TEST(TrimSolverTest, LinearSystemInOneStep) {
   class Linear : public TrimEquations {
