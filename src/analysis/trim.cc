@@ -42,11 +42,12 @@ constexpr double kResponseTrimTolerance = 1e-9;
 
 // The trim equations of the analysed model's periodic response (docs/theory.md, "Trim
 // types", Eqs. (A25)-(A27)): residual rows from one evaluation at x, warm-started from
-// the last good one; the Jacobian by central differences in the unknowns not `pinned` (a
-// pinned unknown has the row x_j - given_j: its column is e_j, its step zero), updated
-// by Broyden's formula between evaluations with trim.jacobian = "broyden". An evaluation
-// whose response does not converge gives a non-finite residual (the step is halved, or
-// the trim fails with its residual history).
+// the last good one; the Jacobian by central differences (forward ones from the known
+// residual with trim.differences = "forward" and Broyden's updates) in the unknowns not
+// `pinned` (a pinned unknown has the row x_j - given_j: its column is e_j, its step zero),
+// updated by Broyden's formula between evaluations with trim.jacobian = "broyden". An
+// evaluation whose response does not converge gives a non-finite residual (the step is
+// halved, or the trim fails with its residual history).
 class ResponseTrimEquations : public TrimEquations {
  public:
   using Rows = std::function<TrimVector(const TrimVector& x, const CoupledEvaluation& e)>;
@@ -74,6 +75,13 @@ class ResponseTrimEquations : public TrimEquations {
     return Differences(x, forward_ ? &r : nullptr);
   }
 
+  // The last evaluation that failed ("" if none).
+  const std::string& failure() const { return failure_; }
+  // The response of the last good evaluation if it was at x, else empty.
+  PeriodicInterpolant ResponseAt(const TrimVector& x) const {
+    return have_warm_ && warm_x_ == x ? warm_ : PeriodicInterpolant();
+  }
+
  private:
   // Central differences, or forward ones from r = R(x) if given.
   TrimMatrix Differences(const TrimVector& x, const TrimVector* r) const {
@@ -99,20 +107,10 @@ class ResponseTrimEquations : public TrimEquations {
   Rows rows_;
   std::array<bool, kTrimSize> pinned_;
   bool forward_;
-  mutable PeriodicInterpolant warm_;
+  mutable PeriodicInterpolant warm_;  // the last good evaluation's response, at warm_x_
   mutable TrimVector warm_x_ = TrimVector::Zero();
-  mutable std::string failure_;
-
- public:
-  // The last evaluation that failed ("" if none).
-  const std::string& failure() const { return failure_; }
-  // The response of the last good evaluation if it was at x, else empty.
-  PeriodicInterpolant ResponseAt(const TrimVector& x) const {
-    return have_warm_ && warm_x_ == x ? warm_ : PeriodicInterpolant();
-  }
-
- private:
   mutable bool have_warm_ = false;
+  mutable std::string failure_;
 };
 
 }  // namespace
