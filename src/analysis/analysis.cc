@@ -111,26 +111,29 @@ void AnalyzeElastic(const Case& c, const Structure& s, double mu, const Analysis
   const double tip = mesh.length();
   const int n = system->num_coordinates();
   const Eigen::RowVectorXd rw = mesh.FieldRow(kW, tip) * system->basis();
+  PeriodicInterpolant trimmed;  // a response trim's last response, at the trim
   if (c.trim.type != TrimType::kPropulsive) {
     const QuasilinearizationOptions qo = CoupledResponseOptions(c.solution);
     const CoupledSolve solve = [&](const TrimVector& x, const PeriodicInterpolant* warm) {
       system->set_operating_point(OperatingPointOf(x, mu, c.inflow));
       CoupledEvaluation e;
       e.response = SolvePeriodicResponse(*system, qo, warm);
-      if (ResponseConverged(e.response)) {
+      if (e.response.converged()) {
         e.loads = ElasticBladeHubLoads(*system, ResponseOf(e.response), c.rotor.blades);
         std::tie(e.flap1c, e.flap1s) =
             FirstHarmonics([&](double psi) { return rw.dot(e.response.q(psi).head(n)); });
       }
       return e;
     };
-    TrimResult t = InPhase(Phase::kTrim, [&] { return ResponseTrim(c, mu, start, solve, air); });
+    TrimResult t =
+        InPhase(Phase::kTrim, [&] { return ResponseTrim(c, mu, start, solve, air, &trimmed); });
     if (!TakeTrim(std::move(t), mu, c.inflow, &r)) return;
   }
-  // The reported response and exponents: the case's own solution options, as any analysis.
+  // The reported response and exponents: the case's own solution options, as any
+  // analysis; after a response trim from its last response (docs/theory.md, "Trim types").
   system->set_operating_point(r.point);
   r.response = InPhase(Phase::kSolver, [&] {
-    return SolvePeriodicResponse(*system, QuasilinearizationOptionsFrom(c.solution));
+    return SolvePeriodicResponse(*system, QuasilinearizationOptionsFrom(c.solution), &trimmed);
   });
   if (!r.response.converged()) r.failure = "quasilinearization: " + r.response.message;
 
@@ -209,7 +212,9 @@ void AnalyzeRigid(const Case& c, double mu, AnalysisResult* out) {
       return RigidTrim(c, RigidBladeRotorFromCase(rotor, c.model.flap_frequency), mu);
     });
     if (!TakeTrim(std::move(trim), mu, c.inflow, &r)) return;
-  } else {
+  }
+  PeriodicInterpolant trimmed;  // a response trim's last response, at the trim
+  if (c.trim.type != TrimType::kPropulsive) {
     TrimVector start;
     if (c.trim.type == TrimType::kFixed) {
       start = ResponseTrimStart(c, mu, nullptr, TrimVector::Zero());
@@ -224,19 +229,20 @@ void AnalyzeRigid(const Case& c, double mu, AnalysisResult* out) {
       RigidFlap sys(RigidFlapParametersOf(at, controls(x)));
       CoupledEvaluation e;
       e.response = SolvePeriodicResponse(sys, qo, warm);
-      if (ResponseConverged(e.response)) {
+      if (e.response.converged()) {
         e.loads = RigidFlapHubLoads(sys, c.rotor, ResponseOf(e.response));
         std::tie(e.flap1c, e.flap1s) =
             FirstHarmonics([&](double psi) { return e.response.q(psi)(0); });
       }
       return e;
     };
-    TrimResult t = InPhase(Phase::kTrim, [&] { return ResponseTrim(c, mu, start, solve, air); });
+    TrimResult t =
+        InPhase(Phase::kTrim, [&] { return ResponseTrim(c, mu, start, solve, air, &trimmed); });
     if (!TakeTrim(std::move(t), mu, c.inflow, &r)) return;
   }
   RigidFlap system(RigidFlapParametersOf(at, controls(r.trim.x())));
   r.response = InPhase(Phase::kSolver, [&] {
-    return SolvePeriodicResponse(system, QuasilinearizationOptionsFrom(c.solution));
+    return SolvePeriodicResponse(system, QuasilinearizationOptionsFrom(c.solution), &trimmed);
   });
   if (!r.response.converged()) r.failure = "quasilinearization: " + r.response.message;
   r.reference = system.Modes();

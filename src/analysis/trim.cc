@@ -42,20 +42,22 @@ constexpr double kResponseTrimTolerance = 1e-9;
 
 // The trim equations of the analysed model's periodic response (docs/theory.md, "Trim
 // types", Eqs. (A25)-(A27)): residual rows from one evaluation at x, warm-started from
-// the last good one; the Jacobian by central differences in the unknowns not `pinned` (a
-// pinned unknown has the row x_j - given_j: its column is e_j, its step zero), updated
-// by Broyden's formula between evaluations with trim.jacobian = "broyden". An evaluation
-// whose response does not converge gives a non-finite residual (the step is halved, or
-// the trim fails with its residual history).
+// the last good one; the Jacobian by central differences (forward ones from the known
+// residual with trim.differences = "forward" and Broyden's updates) in the unknowns not
+// `pinned` (a pinned unknown has the row x_j - given_j: its column is e_j, its step zero),
+// updated by Broyden's formula between evaluations with trim.jacobian = "broyden". An
+// evaluation whose response does not converge gives a non-finite residual (the step is
+// halved, or the trim fails with its residual history).
 class ResponseTrimEquations : public TrimEquations {
  public:
   using Rows = std::function<TrimVector(const TrimVector& x, const CoupledEvaluation& e)>;
-  ResponseTrimEquations(CoupledSolve solve, Rows rows, std::array<bool, kTrimSize> pinned)
-      : solve_(std::move(solve)), rows_(std::move(rows)), pinned_(pinned) {}
+  ResponseTrimEquations(CoupledSolve solve, Rows rows, std::array<bool, kTrimSize> pinned,
+                        bool forward)
+      : solve_(std::move(solve)), rows_(std::move(rows)), pinned_(pinned), forward_(forward) {}
 
   TrimVector Residual(const TrimVector& x) const override {
     CoupledEvaluation e = solve_(x, have_warm_ ? &warm_ : nullptr);
-    if (!ResponseConverged(e.response)) {
+    if (!e.response.converged()) {
       failure_ = "the periodic response at theta0 " + Num(x(kTrimTheta0) * kRadToDeg) +
                  " theta1c " + Num(x(kTrimTheta1c) * kRadToDeg) + " theta1s " +
                  Num(x(kTrimTheta1s) * kRadToDeg) + " deg, lambda " + Num(x(kTrimLambda)) + ": " +
@@ -63,11 +65,26 @@ class ResponseTrimEquations : public TrimEquations {
       return TrimVector::Constant(std::numeric_limits<double>::quiet_NaN());
     }
     warm_ = e.response.response;
+    warm_x_ = x;
     have_warm_ = true;
     return rows_(x, e);
   }
 
-  TrimMatrix Jacobian(const TrimVector& x) const override {
+  TrimMatrix Jacobian(const TrimVector& x) const override { return Differences(x, nullptr); }
+  TrimMatrix JacobianAt(const TrimVector& x, const TrimVector& r) const override {
+    return Differences(x, forward_ ? &r : nullptr);
+  }
+
+  // The last evaluation that failed ("" if none).
+  const std::string& failure() const { return failure_; }
+  // The response of the last good evaluation if it was at x, else empty.
+  PeriodicInterpolant ResponseAt(const TrimVector& x) const {
+    return have_warm_ && warm_x_ == x ? warm_ : PeriodicInterpolant();
+  }
+
+ private:
+  // Central differences, or forward ones from r = R(x) if given.
+  TrimMatrix Differences(const TrimVector& x, const TrimVector* r) const {
     TrimMatrix j = TrimMatrix::Zero();
     for (int c = 0; c < kTrimSize; ++c) {
       if (pinned_[c]) {
@@ -76,25 +93,24 @@ class ResponseTrimEquations : public TrimEquations {
       }
       TrimVector xp = x, xm = x;
       xp(c) += kCoupledStep;
-      xm(c) -= kCoupledStep;
-      j.col(c) = (Residual(xp) - Residual(xm)) / (2.0 * kCoupledStep);
+      if (r) {
+        j.col(c) = (Residual(xp) - *r) / kCoupledStep;
+      } else {
+        xm(c) -= kCoupledStep;
+        j.col(c) = (Residual(xp) - Residual(xm)) / (2.0 * kCoupledStep);
+      }
     }
     return j;
   }
 
- private:
   CoupledSolve solve_;
   Rows rows_;
   std::array<bool, kTrimSize> pinned_;
-  mutable PeriodicInterpolant warm_;
-  mutable std::string failure_;
-
- public:
-  // The last evaluation that failed ("" if none).
-  const std::string& failure() const { return failure_; }
-
- private:
+  bool forward_;
+  mutable PeriodicInterpolant warm_;  // the last good evaluation's response, at warm_x_
+  mutable TrimVector warm_x_ = TrimVector::Zero();
   mutable bool have_warm_ = false;
+  mutable std::string failure_;
 };
 
 }  // namespace
@@ -147,17 +163,13 @@ TrimResult TrimCase(const Case& c, const Structure& s, double mu) {
   return RigidTrim(c, rotor, mu);
 }
 
-// An evaluation of a response trim needs the response only: accepted once the response
-// has converged, even if the exponents (which may jump where a pair locks at j/2 per rev,
-// e.g. flap1 in hover) have not.
-bool ResponseConverged(const QuasilinearizationReport& r) {
-  return r.converged() || (!r.history.empty() && !r.response.empty() &&
-                           r.history.back().response_change < kCoupledResponseTolerance);
-}
-
+// An evaluation of a response trim needs the response only: it stops once the response
+// has converged, whatever the exponents (which may jump where a pair locks at j/2 per
+// rev, e.g. flap1 in hover) do.
 QuasilinearizationOptions CoupledResponseOptions(const SolutionOptions& s) {
   QuasilinearizationOptions o = QuasilinearizationOptionsFrom(s);
   o.tolerance = std::min(o.tolerance, kCoupledResponseTolerance);
+  o.response_only = true;
   return o;
 }
 
@@ -171,7 +183,7 @@ HubLoads MeanLoads(const RotorHubLoads& h) {
 // The trims of the analysed model itself (trim.type coupled, wind-tunnel, fixed) from
 // the unknowns `initial` (for fixed: the given controls).
 TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
-                        const CoupledSolve& solve, bool air) {
+                        const CoupledSolve& solve, bool air, PeriodicInterpolant* response) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double ct_target = c.rotor.thrust_coefficient;
   const std::optional<double> lambda_given =
@@ -223,7 +235,9 @@ TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
     t.SetConverged(air ? "fixed controls and inflow" : "fixed controls, no air");
     return t;
   }
-  const ResponseTrimEquations equations(solve, rows, pinned);
+  const bool forward =
+      c.trim.jacobian == TrimJacobian::kBroyden && c.trim.differences == TrimDifferences::kForward;
+  const ResponseTrimEquations equations(solve, rows, pinned, forward);
   TrimSolverOptions options = TrimSolverOptionsFrom(c.trim);
   options.tolerance = std::max(options.tolerance, kResponseTrimTolerance);
   options.name = name;
@@ -231,6 +245,7 @@ TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
   t = SolveTrim(equations, initial, options);
   if (!t.converged() && !equations.failure().empty())
     t.message += " (last failed evaluation: " + equations.failure() + ")";
+  if (response) *response = equations.ResponseAt(t.x());
   return t;
 }
 

@@ -54,11 +54,8 @@ struct CoupledEvaluation {
 using CoupledSolve =
     std::function<CoupledEvaluation(const TrimVector& x, const PeriodicInterpolant* warm)>;
 
-// An evaluation of a response trim needs the response only: accepted once the response
-// has converged, even if the exponents have not.
-bool ResponseConverged(const QuasilinearizationReport& r);
-
-// The quasilinearization options of a response trim's evaluations.
+// The quasilinearization options of a response trim's evaluations: the case's, to a
+// response change of at most 1e-5, converged on the response alone.
 QuasilinearizationOptions CoupledResponseOptions(const SolutionOptions& s);
 
 // The mean hub loads of a rotor as the trim equations take them.
@@ -66,8 +63,11 @@ HubLoads MeanLoads(const RotorHubLoads& h);
 
 // The trims of the analysed model itself (trim.type coupled, wind-tunnel, fixed) from
 // the unknowns `initial` (for fixed: the given controls); `air`: the model has air.
+// `response`, if given, receives the trim's last response if it is at the returned
+// unknowns (empty otherwise): the start of the reported response.
 TrimResult ResponseTrim(const Case& c, double mu, const TrimVector& initial,
-                        const CoupledSolve& solve, bool air);
+                        const CoupledSolve& solve, bool air,
+                        PeriodicInterpolant* response = nullptr);
 
 // The unknowns a response trim starts from: the rigid trim where it converged (coupled,
 // wind-tunnel), the case's [controls] over them; for wind-tunnel and fixed the given
