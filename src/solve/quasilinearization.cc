@@ -97,6 +97,7 @@ class Linearization {
         e->head(n_ * n_) = Eigen::Map<const Eigen::VectorXd>(B.data(), n_ * n_);
         e->tail(n_) = f;
       };
+      std::vector<bool> resolved(jumps_.size(), true);
       for (Eigen::Index c = 0; c < c_count; ++c) {
         jumps.col(c).setZero();
         slope_jumps.col(c).setZero();
@@ -113,14 +114,40 @@ class Linearization {
         }
         for (int side : {1, -1}) {
           // The slope's step stays on this side of the neighbouring jump.
-          const double step =
-              std::min(kSlopeStep, 0.25 * Gap(jumps_, static_cast<std::size_t>(c), side));
-          const double from = side > 0 ? hi : lo;
-          entries_at(from + side * kJumpSide, &near);
-          entries_at(from + side * (kJumpSide + step), &far);
+          const double gap = Gap(jumps_, static_cast<std::size_t>(c), side);
+          const double step = std::min(kSlopeStep, 0.25 * gap);
+          const double from = (side > 0 ? hi : lo) + side * kJumpSide;
+          entries_at(from, &near);
+          entries_at(from + side * step, &far);
           jumps.col(c) += side * near;
           slope_jumps.col(c) += (far - near) / step;
+          // A jump that is not one on the scale of the samples (a load that turns sharply
+          // but continuously within the step, as the table model's angle of attack through
+          // +-90 deg) shows as a one-sided slope far above the secant to the nearest sample
+          // on that side: such a jump is left to the plain interpolant.
+          const double h = 2.0 * kPi / samples;
+          const double to = side > 0 ? std::ceil(from / h) * h : std::floor(from / h) * h;
+          if (std::abs(to - from) < gap && std::abs(to - from) > 10.0 * step) {
+            const int j = static_cast<int>(std::lround(to / h)) % samples;
+            const double secant =
+                ((table.col((j + samples) % samples) - near) / (to - from)).cwiseAbs().maxCoeff();
+            const double slope = ((far - near) / step).cwiseAbs().maxCoeff();
+            if (slope > kMaxSlopeRatio * secant + 1e-12) resolved[c] = false;
+          }
         }
+      }
+      // Only the resolved jumps are kept (Eq. P6).
+      std::vector<double> kept;
+      std::vector<Eigen::Index> columns;
+      for (Eigen::Index c = 0; c < c_count; ++c)
+        if (resolved[c]) {
+          kept.push_back(jumps_[c]);
+          columns.push_back(c);
+        }
+      if (static_cast<Eigen::Index>(kept.size()) != c_count) {
+        jumps_ = std::move(kept);
+        jumps = jumps(Eigen::all, columns).eval();
+        slope_jumps = slope_jumps(Eigen::all, columns).eval();
       }
       table_ = PeriodicInterpolant(table, jumps_, jumps, slope_jumps);
       jump_values_ = jumps;
@@ -273,7 +300,7 @@ class Linearization {
   // One-sided evaluations of a jump at psi_c are at psi_c +- kJumpSide and, for the slopes,
   // kSlopeStep further; the jump is located to kJumpTolerance.
   static constexpr double kJumpSide = 1e-8, kSlopeStep = 1e-5, kJumpTolerance = 1e-12,
-                          kMinJumpGap = 1e-6, kKinkMatch = 1e-3;
+                          kMinJumpGap = 1e-6, kKinkMatch = 1e-3, kMaxSlopeRatio = 100.0;
 
   const PeriodicSystem& system_;
   const PeriodicInterpolant& about_;
