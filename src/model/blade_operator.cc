@@ -1,5 +1,6 @@
 #include "model/blade_operator.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/phase_timer.h"
@@ -187,6 +188,133 @@ SectionKinematics<T> AeroKinematicsOf(const Mesh& mesh, double psi, const Operat
   return k;
 }
 
+// The terms of station g (BladeOperator::Coefficients without the tension): its
+// virtual-work coefficients `c`, its axial line load P0_x `p0x` (inertial minus applied)
+// and, if `disc` is non-null, its contributions w_g F_z, w_g r F_z cos psi, w_g r F_z sin psi
+// to the disc loads. Everything here depends on the station's own fields, its
+// foreshortening `u` and the inflow states only (BladeOperator::CoefficientJacobian).
+template <class T>
+void StationTerms(const Mesh& mesh, const SectionModel* aero, double air_density, double psi,
+                  const OperatingPoint& op, int g, const std::array<Jet<T>, kNumFields>& f,
+                  const Jet<T>& u, const OperatorTerms& terms, const std::array<T, 3>* inflow,
+                  std::array<T, kNumFields>* coeffs, T* p0x, std::array<T, 3>* disc) {
+  const double cbt = std::cos(mesh.precone()), sbt = std::sin(mesh.precone());
+  const double e = mesh.root_offset();
+  const auto& st = mesh.stations()[g];
+  auto& c = *coeffs;
+  c.fill(T(0.0));
+  if (disc) disc->fill(T(0.0));
+  Jet<T> theta = Pitch(psi, op, st.twist, f[kPhi]);
+  Frame<T> fr = SectionFrame(f[kV1], f[kW1], theta);
+  std::array<T, 3> P0 = {T(0.0), T(0.0), T(0.0)}, Pe = P0, Pz = P0;
+  if (terms.inertia) {
+    Vec3<T> rho0 = {u, f[kV], f[kW]};
+    rho0[0].v = rho0[0].v + st.x;
+    auto a0 = Acceleration(rho0, e, cbt, sbt);
+    auto ae = Acceleration(fr.e_eta, 0.0, cbt, sbt);
+    auto az = Acceleration(fr.e_zeta, 0.0, cbt, sbt);
+    const double m = st.mass;
+    for (int i = 0; i < 3; ++i) {
+      P0[i] = m * a0[i] + (m * st.e_g) * ae[i];
+      Pe[i] = (m * st.e_g) * a0[i] + (m * st.km2_sq) * ae[i];
+      Pz[i] = (m * st.km1_sq) * az[i];
+    }
+  }
+  if (terms.aerodynamic && aero && air_density > 0.0) {
+    PhaseScope aero_phase(Phase::kAerodynamic);
+    SectionKinematics<T> k = AeroKinematicsOf(mesh, psi, op, g, f, u, theta, fr, inflow);
+    SectionLoads<T> l = aero->Loads(k, {mesh.chord(), st.x_A}, air_density);
+    for (int i = 0; i < 3; ++i)
+      P0[i] = P0[i] - (l.f_xi * fr.e_xi[i].v + l.f_eta * fr.e_eta[i].v + l.f_zeta * fr.e_zeta[i].v);
+    if (disc) {
+      // The section force along the shaft (blade axes preconed about -Y): Eq. (I7).
+      auto fb = [&](int i) {
+        return l.f_xi * fr.e_xi[i].v + l.f_eta * fr.e_eta[i].v + l.f_zeta * fr.e_zeta[i].v;
+      };
+      const T fz = st.weight * (sbt * fb(0) + cbt * fb(2));
+      *disc = {fz, (k.r * std::cos(psi)) * fz, (k.r * std::sin(psi)) * fz};
+    }
+    // Virtual rotation about the deformed elastic axis: d(theta + phi) + sin(w') dv'.
+    c[kPhi] = c[kPhi] + l.m_xi;
+    c[kV1] = c[kV1] + l.m_xi * fr.e_xi[2].v;
+  }
+  *p0x = P0[0];
+  c[kV] = c[kV] - P0[1];
+  c[kW] = c[kW] - P0[2];
+  auto ee = Values(fr.e_eta), ez = Values(fr.e_zeta);
+  c[kV1] = c[kV1] - (Dot3(Pe, fr.deta_da) + Dot3(Pz, fr.dzeta_da));
+  c[kW1] = c[kW1] - (Dot3(Pe, fr.deta_db) + Dot3(Pz, fr.dzeta_db));
+  c[kPhi] = c[kPhi] - (Dot3(Pe, ez) - Dot3(Pz, ee));
+
+  if (terms.elastic) {
+    using std::cos;
+    using std::sin;
+    const T s = sin(theta.v), co = cos(theta.v);
+    const T& v2 = f[kV2].v;
+    const T& w2 = f[kW2].v;
+    const T sw1 = sin(f[kW1].v);
+    T k1 = w2 * co - v2 * s;                            // flapwise curvature (EI_flap)
+    T k2 = v2 * co + w2 * s;                            // chordwise curvature (EI_lag)
+    T kx = ElasticTwistRate(f[kPhi1].v, v2, f[kW1].v);  // Eq. (S3)
+    T m1 = st.EI_flap * k1, m2 = st.EI_lag * k2, mx = st.GJ * kx;
+    // d kappa_x = dphi' + sin w' dv'' + v'' cos w' dw'.
+    c[kV2] = c[kV2] - (-(m1 * s) + m2 * co) - mx * sw1;
+    c[kW2] = c[kW2] - (m1 * co + m2 * s);
+    c[kW1] = c[kW1] - mx * v2 * cos(f[kW1].v);
+    c[kPhi1] = c[kPhi1] - mx;
+    c[kPhi] = c[kPhi] + (st.EI_flap - st.EI_lag) * k1 * k2;
+  }
+}
+
+// Tension N(x_g) = -int_{x_g}^L P0_x at every station from the stations' axial line loads.
+template <class T>
+std::vector<T> Tension(const Mesh& mesh, const std::vector<T>& p0x) {
+  const int ns = mesh.num_stations();
+  const Eigen::MatrixXd& out = mesh.outboard_integral();
+  std::vector<T> n(ns, T(0.0));
+  for (int g = 0; g < ns; ++g)
+    for (int h = 0; h < ns; ++h)
+      if (out(g, h) != 0.0) n[g] = n[g] - out(g, h) * p0x[h];
+  return n;
+}
+
+// The tension's virtual work through du, with du the variation of the foreshortening:
+// N v' dv' + N w' dw' and the tension-torsion (trapeze) N kA^2 (theta_tw' + phi') dphi',
+// Eq. (S4).
+template <class T>
+void AddTension(const StationProperties& st, const std::array<Jet<T>, kNumFields>& f, const T& n,
+                std::array<T, kNumFields>* coeffs) {
+  auto& c = *coeffs;
+  c[kV1] = c[kV1] - n * f[kV1].v;
+  c[kW1] = c[kW1] - n * f[kW1].v;
+  if (st.kA_sq != 0.0) c[kPhi1] = c[kPhi1] - (n * st.kA_sq) * (st.twist_rate + f[kPhi1].v);
+}
+
+// The local inputs of StationTerms, in the order of BladeOperator::CoefficientJacobian:
+// field (kNumFields: the foreshortening u, kNumFields + 1: the inflow states) and jet part
+// (0 value, 1 rate, 2 second rate; for the inflow states, the state's index).
+struct LocalInput {
+  int field, part;
+};
+constexpr int kLocalU = kNumFields, kLocalInflow = kNumFields + 1;
+constexpr std::array<LocalInput, kNumLocalInputs> kLocalInputs = {
+    {{kV, 0},      {kV, 1},           {kV, 2},           {kW, 0},          {kW, 1},
+     {kW, 2},      {kV1, 0},          {kV1, 1},          {kV1, 2},         {kW1, 0},
+     {kW1, 1},     {kW1, 2},          {kPhi, 0},         {kPhi, 1},        {kPhi, 2},
+     {kV2, 0},     {kW2, 0},          {kPhi1, 0},        {kLocalU, 0},     {kLocalU, 1},
+     {kLocalU, 2}, {kLocalInflow, 0}, {kLocalInflow, 1}, {kLocalInflow, 2}}};
+constexpr int kLocalIndexV1 = 6, kLocalIndexW1 = 9, kLocalIndexPhi1 = 17, kLocalIndexU = 18,
+              kLocalIndexInflow = 21;
+
+template <class T>
+T& JetPart(Jet<T>& j, int part) {
+  return part == 0 ? j.v : part == 1 ? j.d : j.dd;
+}
+template <class T>
+const T& JetPart(const Jet<T>& j, int part) {
+  return part == 0 ? j.v : part == 1 ? j.d : j.dd;
+}
+
 }  // namespace
 
 BladeOperator::BladeOperator(const Mesh& mesh, std::shared_ptr<const SectionModel> aero,
@@ -212,98 +340,151 @@ void BladeOperator::Coefficients(double psi, const OperatingPoint& op,
   PhaseScope phase(Phase::kStructural);
   if (disc_loads) disc_loads->fill(T(0.0));
   const int ns = mesh_.num_stations();
-  const double cbt = std::cos(mesh_.precone()), sbt = std::sin(mesh_.precone());
-  const double e = mesh_.root_offset();
-  coeffs->assign(ns, {});
-  for (auto& c : *coeffs) c.fill(T(0.0));
+  coeffs->resize(ns);
 
   // Foreshortening (docs/theory.md Eq. (S4)).
   std::vector<Jet<T>> u(ns);
   if (terms.inertia || terms.aerodynamic) u = Foreshortening(mesh_, fields);
 
-  std::vector<T> p0x(ns, T(0.0));  // axial line load P0_x (inertial minus applied)
+  std::vector<T> p0x(ns);
+  std::array<T, 3> disc;
+  for (int g = 0; g < ns; ++g) {
+    StationTerms(mesh_, aero_.get(), air_density_, psi, op, g, fields[g], u[g], terms, inflow,
+                 &(*coeffs)[g], &p0x[g], disc_loads ? &disc : nullptr);
+    if (disc_loads)
+      for (int i = 0; i < 3; ++i) (*disc_loads)[i] = (*disc_loads)[i] + disc[i];
+  }
+  const std::vector<T> n = Tension(mesh_, p0x);
+  for (int g = 0; g < ns; ++g) AddTension(mesh_.stations()[g], fields[g], n[g], &(*coeffs)[g]);
+}
+
+void BladeOperator::CoefficientJacobian(
+    double psi, const OperatingPoint& op,
+    const std::vector<std::array<Jet<double>, kNumFields>>& fields, const Eigen::MatrixXd& s,
+    const OperatorTerms& terms, const std::array<double, 3>* inflow,
+    std::vector<std::array<double, kNumFields>>* coeffs, Eigen::MatrixXd* dcoeffs,
+    std::array<double, 3>* disc_loads, Eigen::MatrixXd* ddisc) const {
+  PhaseScope phase(Phase::kStructural);
+  const int ns = mesh_.num_stations();
+  const int n = static_cast<int>(s.cols());
+  const int nz = 3 * n + (inflow ? 3 : 0);
+  const int nloc = inflow ? kNumLocalInputs : kLocalIndexInflow;
+  constexpr int kRowP0x = kNumFields, kRowDisc = kNumFields + 1, kRows = kNumFields + 4;
+  const bool foreshortening = terms.inertia || terms.aerodynamic;
+  std::vector<Jet<double>> u(ns);
+  if (foreshortening) u = Foreshortening(mesh_, fields);
+
+  // Local derivatives: rows c_0 .. c_7, P0_x, the disc loads; columns kLocalInputs.
+  using Local = Eigen::Matrix<double, kRows, kNumLocalInputs>;
+  std::vector<Local> local(ns, Local::Zero());
+  coeffs->resize(ns);
+  std::vector<double> p0x(ns);
+  if (disc_loads) disc_loads->fill(0.0);
+  std::array<Jet<Ad>, kNumFields> fa;
+  Jet<Ad> ua;
+  std::array<Ad, 3> da, disc;
+  std::array<Ad, kNumFields> ca;
+  Ad pa;
+  for (int g = 0; g < ns; ++g) {
+    for (int k0 = 0; k0 < nloc; k0 += kAdChunk) {
+      const int nk = std::min(kAdChunk, nloc - k0);
+      for (int f = 0; f < kNumFields; ++f)
+        for (int p = 0; p < 3; ++p)
+          JetPart(fa[f], p) = Ad(JetPart(fields[g][f], p), AdVector::Zero());
+      for (int p = 0; p < 3; ++p) JetPart(ua, p) = Ad(JetPart(u[g], p), AdVector::Zero());
+      if (inflow)
+        for (int i = 0; i < 3; ++i) da[i] = Ad((*inflow)[i], AdVector::Zero());
+      for (int i = 0; i < nk; ++i) {
+        const LocalInput in = kLocalInputs[k0 + i];
+        Ad& x = in.field == kLocalInflow ? da[in.part]
+                : in.field == kLocalU    ? JetPart(ua, in.part)
+                                         : JetPart(fa[in.field], in.part);
+        x.derivatives()(i) = 1.0;
+      }
+      StationTerms(mesh_, aero_.get(), air_density_, psi, op, g, fa, ua, terms,
+                   inflow ? &da : nullptr, &ca, &pa, disc_loads ? &disc : nullptr);
+      for (int r = 0; r < kNumFields; ++r)
+        local[g].block(r, k0, 1, nk) = ca[r].derivatives().head(nk).transpose();
+      local[g].block(kRowP0x, k0, 1, nk) = pa.derivatives().head(nk).transpose();
+      if (disc_loads)
+        for (int i = 0; i < 3; ++i)
+          local[g].block(kRowDisc + i, k0, 1, nk) = disc[i].derivatives().head(nk).transpose();
+    }
+    // The values, the same in every pass.
+    for (int r = 0; r < kNumFields; ++r) (*coeffs)[g][r] = ca[r].value();
+    p0x[g] = pa.value();
+    if (disc_loads)
+      for (int i = 0; i < 3; ++i) (*disc_loads)[i] = (*disc_loads)[i] + disc[i].value();
+  }
+  const std::vector<double> tension = Tension(mesh_, p0x);
   for (int g = 0; g < ns; ++g) {
     const auto& st = mesh_.stations()[g];
-    const auto& f = fields[g];
-    auto& c = (*coeffs)[g];
-    Jet<T> theta = Pitch(psi, op, st.twist, f[kPhi]);
-    Frame<T> fr = SectionFrame(f[kV1], f[kW1], theta);
-    std::array<T, 3> P0 = {T(0.0), T(0.0), T(0.0)}, Pe = P0, Pz = P0;
-    if (terms.inertia) {
-      Vec3<T> rho0 = {u[g], f[kV], f[kW]};
-      rho0[0].v = rho0[0].v + st.x;
-      auto a0 = Acceleration(rho0, e, cbt, sbt);
-      auto ae = Acceleration(fr.e_eta, 0.0, cbt, sbt);
-      auto az = Acceleration(fr.e_zeta, 0.0, cbt, sbt);
-      const double m = st.mass;
-      for (int i = 0; i < 3; ++i) {
-        P0[i] = m * a0[i] + (m * st.e_g) * ae[i];
-        Pe[i] = (m * st.e_g) * a0[i] + (m * st.km2_sq) * ae[i];
-        Pz[i] = (m * st.km1_sq) * az[i];
-      }
-    }
-    if (terms.aerodynamic && aero_ && air_density_ > 0.0) {
-      PhaseScope aero_phase(Phase::kAerodynamic);
-      SectionKinematics<T> k = AeroKinematicsOf(mesh_, psi, op, g, f, u[g], theta, fr, inflow);
-      SectionLoads<T> l = aero_->Loads(k, {mesh_.chord(), st.x_A}, air_density_);
-      for (int i = 0; i < 3; ++i)
-        P0[i] =
-            P0[i] - (l.f_xi * fr.e_xi[i].v + l.f_eta * fr.e_eta[i].v + l.f_zeta * fr.e_zeta[i].v);
-      if (disc_loads) {
-        // The section force along the shaft (blade axes preconed about -Y): Eq. (I7).
-        auto fb = [&](int i) {
-          return l.f_xi * fr.e_xi[i].v + l.f_eta * fr.e_eta[i].v + l.f_zeta * fr.e_zeta[i].v;
-        };
-        const T fz = st.weight * (sbt * fb(0) + cbt * fb(2));
-        (*disc_loads)[0] = (*disc_loads)[0] + fz;
-        (*disc_loads)[1] = (*disc_loads)[1] + (k.r * std::cos(psi)) * fz;
-        (*disc_loads)[2] = (*disc_loads)[2] + (k.r * std::sin(psi)) * fz;
-      }
-      // Virtual rotation about the deformed elastic axis: d(theta + phi) + sin(w') dv'.
-      c[kPhi] = c[kPhi] + l.m_xi;
-      c[kV1] = c[kV1] + l.m_xi * fr.e_xi[2].v;
-    }
-    p0x[g] = P0[0];
-    c[kV] = c[kV] - P0[1];
-    c[kW] = c[kW] - P0[2];
-    auto ee = Values(fr.e_eta), ez = Values(fr.e_zeta);
-    c[kV1] = c[kV1] - (Dot3(Pe, fr.deta_da) + Dot3(Pz, fr.dzeta_da));
-    c[kW1] = c[kW1] - (Dot3(Pe, fr.deta_db) + Dot3(Pz, fr.dzeta_db));
-    c[kPhi] = c[kPhi] - (Dot3(Pe, ez) - Dot3(Pz, ee));
+    AddTension(st, fields[g], tension[g], &(*coeffs)[g]);
+    // AddTension's derivatives in the station's own fields, at fixed N.
+    local[g](kV1, kLocalIndexV1) -= tension[g];
+    local[g](kW1, kLocalIndexW1) -= tension[g];
+    if (st.kA_sq != 0.0) local[g](kPhi1, kLocalIndexPhi1) -= tension[g] * st.kA_sq;
+  }
 
-    if (terms.elastic) {
-      using std::cos;
-      using std::sin;
-      const T s = sin(theta.v), co = cos(theta.v);
-      const T& v2 = f[kV2].v;
-      const T& w2 = f[kW2].v;
-      const T sw1 = sin(f[kW1].v);
-      T k1 = w2 * co - v2 * s;                            // flapwise curvature (EI_flap)
-      T k2 = v2 * co + w2 * s;                            // chordwise curvature (EI_lag)
-      T kx = ElasticTwistRate(f[kPhi1].v, v2, f[kW1].v);  // Eq. (S3)
-      T m1 = st.EI_flap * k1, m2 = st.EI_lag * k2, mx = st.GJ * kx;
-      // d kappa_x = dphi' + sin w' dv'' + v'' cos w' dw'.
-      c[kV2] = c[kV2] - (-(m1 * s) + m2 * co) - mx * sw1;
-      c[kW2] = c[kW2] - (m1 * co + m2 * s);
-      c[kW1] = c[kW1] - mx * v2 * cos(f[kW1].v);
-      c[kPhi1] = c[kPhi1] - mx;
-      c[kPhi] = c[kPhi] + (st.EI_flap - st.EI_lag) * k1 * k2;
+  // The foreshortening's derivatives du[part] (ns x nz): u = int_0^x integrand (Eq. (S4)),
+  // the integrand's jet the jet product -(v' v' + w' w')/2 - kA^2 (theta_tw' phi' + phi' phi'/2),
+  // whose part c depends on part m <= c of each factor with the Leibniz weight binom(c, m).
+  std::array<Eigen::MatrixXd, 3> du;
+  if (foreshortening) {
+    constexpr double kBinomial[3][3] = {{1, 0, 0}, {1, 1, 0}, {1, 2, 1}};
+    Eigen::MatrixXd di(ns, nz);
+    for (int c = 0; c < 3; ++c) {
+      di.setZero();
+      for (int h = 0; h < ns; ++h) {
+        const auto& st = mesh_.stations()[h];
+        for (int m = 0; m <= c; ++m) {
+          const double b = kBinomial[c][m];
+          auto block = di.row(h).segment(m * n, n);
+          block -= (b * JetPart(fields[h][kV1], c - m)) * s.row(h * kNumFields + kV1);
+          block -= (b * JetPart(fields[h][kW1], c - m)) * s.row(h * kNumFields + kW1);
+          if (st.kA_sq != 0.0) {
+            const double phi =
+                b * JetPart(fields[h][kPhi1], c - m) + (m == c ? st.twist_rate : 0.0);
+            block -= (st.kA_sq * phi) * s.row(h * kNumFields + kPhi1);
+          }
+        }
+      }
+      du[c] = mesh_.inboard_integral() * di;
     }
   }
-  // Tension N(x) = -int_x^L P0_x: the axial load's virtual work through du, with du the
-  // variation of the foreshortening above.
-  const Eigen::MatrixXd& out = mesh_.outboard_integral();
+
+  // The chain rule to z = [y, y', y'', d]: field f's part p at station g is
+  // s.row(g * kNumFields + f) times z's part p.
+  dcoeffs->setZero(ns * kNumFields, nz);
+  Eigen::MatrixXd dp0x(ns, nz);
+  if (ddisc) ddisc->setZero(3, nz);
+  Eigen::Matrix<double, kRows, Eigen::Dynamic> e(kRows, nz);
+  Eigen::Matrix<double, kRows, kNumFields> lp;
   for (int g = 0; g < ns; ++g) {
-    T n(0.0);
-    for (int h = 0; h < ns; ++h)
-      if (out(g, h) != 0.0) n = n - out(g, h) * p0x[h];
-    auto& c = (*coeffs)[g];
-    const auto& f = fields[g];
-    c[kV1] = c[kV1] - n * f[kV1].v;
-    c[kW1] = c[kW1] - n * f[kW1].v;
-    // Tension-torsion (trapeze), N kA^2 (theta_tw' + phi') dphi': Eq. (S4).
+    const Local& l = local[g];
+    const auto sg = s.middleRows(g * kNumFields, kNumFields);
+    for (int p = 0; p < 3; ++p) {
+      lp.setZero();
+      for (int j = 0; j < kLocalIndexU; ++j)
+        if (kLocalInputs[j].part == p) lp.col(kLocalInputs[j].field) = l.col(j);
+      e.middleCols(p * n, n).noalias() = lp * sg;
+    }
+    if (inflow) e.rightCols(3) = l.middleCols(kLocalIndexInflow, 3);
+    if (foreshortening)
+      for (int p = 0; p < 3; ++p) e += l.col(kLocalIndexU + p) * du[p].row(g);
+    dcoeffs->middleRows(g * kNumFields, kNumFields) = e.topRows(kNumFields);
+    dp0x.row(g) = e.row(kRowP0x);
+    if (ddisc) *ddisc += e.bottomRows(3);
+  }
+  // The tension's derivatives: dN = -(outboard integral) dP0_x, through AddTension.
+  const Eigen::MatrixXd dn = -(mesh_.outboard_integral() * dp0x);
+  for (int g = 0; g < ns; ++g) {
     const auto& st = mesh_.stations()[g];
-    if (st.kA_sq != 0.0) c[kPhi1] = c[kPhi1] - (n * st.kA_sq) * (st.twist_rate + f[kPhi1].v);
+    const auto& f = fields[g];
+    dcoeffs->row(g * kNumFields + kV1) -= f[kV1].v * dn.row(g);
+    dcoeffs->row(g * kNumFields + kW1) -= f[kW1].v * dn.row(g);
+    if (st.kA_sq != 0.0)
+      dcoeffs->row(g * kNumFields + kPhi1) -= (st.kA_sq * (st.twist_rate + f[kPhi1].v)) * dn.row(g);
   }
 }
 

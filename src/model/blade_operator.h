@@ -24,6 +24,11 @@
 
 namespace rotoraero {
 
+// The local inputs of one station's terms (BladeOperator::CoefficientJacobian): the jets
+// of v, w, v', w', phi (value, rate, second rate), the values of v'', w'', phi', the jet of
+// the foreshortening u and the three inflow states.
+inline constexpr int kNumLocalInputs = 24;
+
 // Elastic twist rate of the section frame R = Rz(v') Ry(-w') Rx(theta + phi):
 // e_eta' . e_zeta - theta_tw' = phi' + v'' sin w' (docs/theory.md Eq. (S3)).
 template <class T>
@@ -79,6 +84,23 @@ class BladeOperator {
                     std::vector<std::array<T, kNumFields>>* coeffs, const OperatorTerms& terms = {},
                     const std::array<T, 3>* inflow = nullptr,
                     std::array<T, 3>* disc_loads = nullptr) const;
+
+  // The coefficients of Coefficients (`coeffs`, and `disc_loads` if non-null) with their
+  // Jacobians with respect to z = [y, y', y''] (and the inflow states d, appended, when
+  // `inflow` is non-null), where field f at station g is s.row(g * kNumFields + f) times y
+  // (its rates the same row times y', y''): `dcoeffs` (ns * kNumFields) x nz, row
+  // g * kNumFields + f, and `ddisc` 3 x nz if `disc_loads` is non-null. `fields` are the
+  // jets of those fields. Each station's terms depend only on kNumLocalInputs local inputs
+  // (its fields' jets, its foreshortening's jet, the inflow states): they are differentiated
+  // by forward AD in those inputs, and the chain rule through s, the foreshortening (an
+  // inboard integral) and the tension (an outboard integral) gives the Jacobians.
+  void CoefficientJacobian(double psi, const OperatingPoint& op,
+                           const std::vector<std::array<Jet<double>, kNumFields>>& fields,
+                           const Eigen::MatrixXd& s, const OperatorTerms& terms,
+                           const std::array<double, 3>* inflow,
+                           std::vector<std::array<double, kNumFields>>* coeffs,
+                           Eigen::MatrixXd* dcoeffs, std::array<double, 3>* disc_loads = nullptr,
+                           Eigen::MatrixXd* ddisc = nullptr) const;
 
   // Section aerodynamic kinematics at station g (for output and tests); `inflow` as in
   // Coefficients.

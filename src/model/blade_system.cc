@@ -11,36 +11,6 @@
 
 namespace rotoraero {
 
-namespace {
-
-// Seeds the AD directions k0 .. k0 + nk - 1 of the station fields: input j in [0, n) is
-// y_j, [n, 2n) y'_j, [2n, 3n) y''_j (n = s.cols(); inputs past 3n get no field seed).
-// Row g * kNumFields + f of `s` is field f at station g.
-void SeedDirections(const Eigen::MatrixXd& s, int k0, int nk,
-                    std::vector<std::array<Jet<Ad>, kNumFields>>* jets) {
-  const int n = static_cast<int>(s.cols());
-  for (auto& station : *jets)
-    for (Jet<Ad>& jt : station) {
-      jt.v.derivatives().setZero();
-      jt.d.derivatives().setZero();
-      jt.dd.derivatives().setZero();
-    }
-  for (int i = 0; i < nk; ++i) {
-    const int j = k0 + i;
-    if (j >= 3 * n) break;
-    const int part = j / n;
-    const auto col = s.col(j % n);
-    for (size_t g = 0; g < jets->size(); ++g)
-      for (int f = 0; f < kNumFields; ++f) {
-        Jet<Ad>& jt = (*jets)[g][f];
-        Ad& x = part == 0 ? jt.v : part == 1 ? jt.d : jt.dd;
-        x.derivatives()(i) = col(static_cast<int>(g) * kNumFields + f);
-      }
-  }
-}
-
-}  // namespace
-
 BladeSystem::BladeSystem(BladeOperator op, const OperatingPoint& point, Eigen::MatrixXd basis,
                          ModeReference modes, const BladeSystemOptions& options)
     : op_(std::move(op)),
@@ -102,24 +72,15 @@ void BladeSystem::ResidualJacobianAd(double psi, const Eigen::VectorXd& y,
                                      const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
                                      const OperatorTerms& terms, Eigen::MatrixXd* J,
                                      Eigen::VectorXd* R) const {
-  const int nin = 3 * n_;
-  J->resize(n_, nin);
-  std::vector<std::array<Jet<Ad>, kNumFields>> jets;
+  std::vector<std::array<Jet<double>, kNumFields>> jets;
   FieldJets(y, yd, ydd, &jets);
-  std::vector<std::array<Ad, kNumFields>> c;
-  Eigen::MatrixXd dc(ns_ * kNumFields, kAdChunk);
-  for (int k0 = 0; k0 < nin; k0 += kAdChunk) {
-    const int nk = std::min(kAdChunk, nin - k0);
-    SeedDirections(s_, k0, nk, &jets);
-    op_.Coefficients(psi, point_, jets, &c, terms);
-    for (int r = 0; r < ns_ * kNumFields; ++r)
-      dc.row(r) = c[r / kNumFields][r % kNumFields].derivatives().transpose();
-    J->middleCols(k0, nk) = -(g_ * dc.leftCols(nk));
-  }
+  std::vector<std::array<double, kNumFields>> c;
+  Eigen::MatrixXd dc;
+  op_.CoefficientJacobian(psi, point_, jets, s_, terms, nullptr, &c, &dc);
+  *J = -(g_ * dc);
   if (R) {
     // The values are those of ResidualValue: the same operations on the same doubles.
-    Eigen::VectorXd cv(ns_ * kNumFields);
-    for (int r = 0; r < ns_ * kNumFields; ++r) cv(r) = c[r / kNumFields][r % kNumFields].value();
+    Eigen::Map<const Eigen::VectorXd> cv(c.data()->data(), ns_ * kNumFields);
     *R = -(g_ * cv);
   }
 }
@@ -173,28 +134,15 @@ void BladeSystem::InflowResidual(double psi, const Eigen::VectorXd& y, const Eig
     }
     return;
   }
-  std::vector<std::array<Jet<Ad>, kNumFields>> jets;
+  std::vector<std::array<Jet<double>, kNumFields>> jets;
   FieldJets(y, yd, ydd, &jets);
-  std::vector<std::array<Ad, kNumFields>> c;
-  std::array<Ad, 3> inflow, loads;
-  Eigen::MatrixXd dc(ns_ * kNumFields, kAdChunk);
-  Eigen::MatrixXd dl(3, kAdChunk);
-  for (int k0 = 0; k0 < nin; k0 += kAdChunk) {
-    const int nk = std::min(kAdChunk, nin - k0);
-    // Inputs j in [3n, 3n + 3) are the inflow states d_(j - 3n), seeded below.
-    SeedDirections(s_, k0, nk, &jets);
-    for (int k = 0; k < 3; ++k) {
-      inflow[k] = Ad(d(k), AdVector::Zero());
-      const int i = 3 * n_ + k - k0;
-      if (i >= 0 && i < nk) inflow[k].derivatives()(i) = 1.0;
-    }
-    op_.Coefficients(psi, point_, jets, &c, options_.terms, &inflow, &loads);
-    for (int r = 0; r < ns_ * kNumFields; ++r)
-      dc.row(r) = c[r / kNumFields][r % kNumFields].derivatives().transpose();
-    for (int k = 0; k < 3; ++k) dl.row(k) = loads[k].derivatives().transpose();
-    J->block(0, k0, n_, nk) = -(g_ * dc.leftCols(nk));
-    J->block(n_, k0, 3, nk) = dl.leftCols(nk);
-  }
+  std::vector<std::array<double, kNumFields>> c;
+  const std::array<double, 3> inflow = {d(0), d(1), d(2)};
+  std::array<double, 3> loads;
+  Eigen::MatrixXd dc, dl;
+  op_.CoefficientJacobian(psi, point_, jets, s_, options_.terms, &inflow, &c, &dc, &loads, &dl);
+  J->topRows(n_) = -(g_ * dc);
+  J->bottomRows(3) = dl;
 }
 
 void BladeSystem::Residual(double psi, const Eigen::VectorXd& y, const Eigen::VectorXd& yd,

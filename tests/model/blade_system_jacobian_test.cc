@@ -1,0 +1,186 @@
+// The elastic blade's Jacobians by station-local AD (BladeOperator::CoefficientJacobian)
+// against forward AD through the whole operator (the n or 3n + 3 inputs seeded in chunks,
+// the method they replace): the residual's Jacobian, the dynamic-inflow Jacobian with the
+// disc loads and the structural mass M0, in modal and nodal coordinates, with the
+// quasi-steady and the table section models. Both are exact, so they agree to round-off.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "aero/c81.h"
+#include "core/constants.h"
+#include "fem/structure.h"
+#include "model/blade_system.h"
+
+namespace rotoraero {
+namespace {
+
+struct Reference {
+  Eigen::VectorXd R;
+  Eigen::Vector3d D;
+  Eigen::MatrixXd J;  // rows [R; D] (D only with inflow), columns [y, y', y'', d]
+};
+
+// Forward AD through BladeOperator::Coefficients with every input z = [y, y', y'', d]
+// seeded at every station through the field maps, kAdChunk inputs per pass.
+Reference WholeOperatorAd(const BladeSystem& sys, double psi, const Eigen::VectorXd& y,
+                          const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
+                          const Eigen::Vector3d* d, const OperatorTerms& terms) {
+  const BladeOperator& op = sys.blade_operator();
+  const Mesh& mesh = op.mesh();
+  const int n = sys.num_coordinates(), ns = mesh.num_stations();
+  Eigen::MatrixXd s(ns * kNumFields, n), g(n, ns * kNumFields);
+  for (int f = 0; f < kNumFields; ++f) {
+    const Eigen::MatrixXd sf = mesh.field(Field(f)) * sys.basis();
+    for (int k = 0; k < ns; ++k) {
+      s.row(k * kNumFields + f) = sf.row(k);
+      g.col(k * kNumFields + f) = mesh.stations()[k].weight * sf.row(k).transpose();
+    }
+  }
+  const Eigen::VectorXd z[3] = {s * y, s * yd, s * ydd};
+  const int nin = 3 * n + (d ? 3 : 0);
+  Reference ref;
+  ref.J.resize(n + (d ? 3 : 0), nin);
+  std::vector<std::array<Jet<Ad>, kNumFields>> jets(ns);
+  std::vector<std::array<Ad, kNumFields>> c;
+  std::array<Ad, 3> inflow, loads;
+  for (int k0 = 0; k0 < nin; k0 += kAdChunk) {
+    const int nk = std::min(kAdChunk, nin - k0);
+    for (int k = 0; k < ns; ++k)
+      for (int f = 0; f < kNumFields; ++f) {
+        const int r = k * kNumFields + f;
+        Jet<Ad>& jt = jets[k][f];
+        jt = {Ad(z[0](r), AdVector::Zero()), Ad(z[1](r), AdVector::Zero()),
+              Ad(z[2](r), AdVector::Zero())};
+        for (int i = 0; i < nk; ++i) {
+          const int j = k0 + i;
+          if (j >= 3 * n) break;
+          Ad& x = j < n ? jt.v : j < 2 * n ? jt.d : jt.dd;
+          x.derivatives()(i) = s(r, j % n);
+        }
+      }
+    if (d)
+      for (int k = 0; k < 3; ++k) {
+        inflow[k] = Ad((*d)(k), AdVector::Zero());
+        const int i = 3 * n + k - k0;
+        if (i >= 0 && i < nk) inflow[k].derivatives()(i) = 1.0;
+      }
+    op.Coefficients(psi, sys.operating_point(), jets, &c, terms, d ? &inflow : nullptr,
+                    d ? &loads : nullptr);
+    Eigen::MatrixXd dc(ns * kNumFields, nk);
+    Eigen::VectorXd cv(ns * kNumFields);
+    for (int r = 0; r < ns * kNumFields; ++r) {
+      dc.row(r) = c[r / kNumFields][r % kNumFields].derivatives().head(nk).transpose();
+      cv(r) = c[r / kNumFields][r % kNumFields].value();
+    }
+    ref.J.block(0, k0, n, nk) = -(g * dc);
+    ref.R = -(g * cv);
+    if (d)
+      for (int k = 0; k < 3; ++k) {
+        ref.J.block(n + k, k0, 1, nk) = loads[k].derivatives().head(nk).transpose();
+        ref.D(k) = loads[k].value();
+      }
+  }
+  return ref;
+}
+
+// max |a - b| / max |b| over the column block [c0, c0 + nc) and the row block [r0, r0 + nr).
+double BlockError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int r0, int nr, int c0,
+                  int nc) {
+  const double scale = b.block(r0, c0, nr, nc).cwiseAbs().maxCoeff();
+  EXPECT_GT(scale, 0.0);
+  return (a - b).block(r0, c0, nr, nc).cwiseAbs().maxCoeff() / scale;
+}
+
+// A hingeless blade with offsets, twist, trapeze, precone and root offset, so every term
+// of the operator is active, at a forward-flight operating point.
+std::unique_ptr<BladeSystem> MakeBlade(const Structure& s, Coordinates coordinates,
+                                       const AeroOptions& aero) {
+  const OperatingPoint op{.theta0 = 8.0 * kDegToRad,
+                          .theta1c = 1.0 * kDegToRad,
+                          .theta1s = -3.0 * kDegToRad,
+                          .mu = 0.3,
+                          .lambda = 0.02,
+                          .lambda_c = 0.01,
+                          .lambda_s = -0.005};
+  return MakeBladeSystem(s, RotorProperties{}, aero, {.modes = 6, .coordinates = coordinates}, op,
+                         BladeSystemOptions{});
+}
+
+Structure MakeStructure() {
+  BladeProperties blade;
+  blade.EI_flap = Distribution(0.01);
+  blade.EI_lag = Distribution(0.03);
+  blade.GJ = Distribution(0.002);
+  blade.targets = {.flap1 = 1.125, .lag1 = 1.42, .torsion1 = 3.17};
+  blade.x_I = Distribution(0.05);
+  blade.x_A = Distribution(-0.05);
+  blade.kA = Distribution(0.02);
+  blade.km1 = Distribution(0.01);
+  blade.root_offset = 0.05;
+  blade.precone_deg = 2.0;
+  blade.twist_deg = Distribution({0.0, 1.0}, {0.0, -8.0});
+  return BuildStructure(blade, 5);
+}
+
+TEST(BladeSystemJacobianTest, StationLocalAdIsTheWholeOperatorAd) {
+  const Structure s = MakeStructure();
+  AeroOptions table;
+  table.model = SectionModelType::kTable;
+  table.table = std::make_shared<const AirfoilTable>(
+      ReadC81File(std::string(ROTORAERO_SOURCE_DIR) + "/cases/airfoils/naca0012.c81"));
+  for (Coordinates coordinates : {Coordinates::kModal, Coordinates::kNodal})
+    for (const AeroOptions& aero : {AeroOptions{}, table}) {
+      const auto sys = MakeBlade(s, coordinates, aero);
+      const int n = sys->num_coordinates();
+      SCOPED_TRACE(std::to_string(n) + " coordinates, " + SectionModelName(aero.model));
+      // Deflections of a few per cent in modal coordinates (mass-normalized modes), a
+      // few tenths of that per nodal dof.
+      const double a = coordinates == Coordinates::kModal ? 0.03 : 0.005;
+      for (double psi : {0.4, 2.3}) {
+        Eigen::VectorXd y(n), yd(n), ydd(n);
+        for (int i = 0; i < n; ++i) {
+          y(i) = a * std::sin(1.3 * i + psi);
+          yd(i) = a * std::cos(0.7 * i - psi);
+          ydd(i) = a * std::sin(2.1 * i + 0.5);
+        }
+        Eigen::VectorXd R;
+        Eigen::MatrixXd Ry, Ryd, Rydd;
+        sys->Residual(psi, y, yd, ydd, &R, &Ry, &Ryd, &Rydd);
+        Eigen::MatrixXd J(n, 3 * n);
+        J << Ry, Ryd, Rydd;
+        const Reference ref = WholeOperatorAd(*sys, psi, y, yd, ydd, nullptr, {});
+        // The values come from the same operations on the same doubles.
+        EXPECT_EQ(R, ref.R);
+        for (int p = 0; p < 3; ++p)
+          EXPECT_LT(BlockError(J, ref.J, 0, n, p * n, n), 1e-13) << "part " << p;
+
+        // With the inflow states and the disc loads (model/dynamic_inflow.h).
+        const Eigen::Vector3d d(0.01, -0.004, 0.006);
+        Eigen::VectorXd Ri;
+        Eigen::Vector3d D;
+        Eigen::MatrixXd Ji;
+        sys->InflowResidual(psi, y, yd, ydd, d, &Ri, &D, &Ji);
+        const Reference refi = WholeOperatorAd(*sys, psi, y, yd, ydd, &d, {});
+        EXPECT_EQ(Ri, refi.R);
+        EXPECT_EQ(D, refi.D);
+        for (int p = 0; p < 4; ++p) {
+          const int nc = p < 3 ? n : 3;
+          EXPECT_LT(BlockError(Ji, refi.J, 0, n, p * n, nc), 1e-13) << "R, part " << p;
+          EXPECT_LT(BlockError(Ji, refi.J, n, 3, p * n, nc), 1e-13) << "D, part " << p;
+        }
+      }
+      // The structural mass M0 (inertia only, about the undeformed blade at psi = 0).
+      const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+      const Reference m = WholeOperatorAd(
+          *sys, 0.0, z, z, z, nullptr, {.inertia = true, .elastic = false, .aerodynamic = false});
+      const Eigen::MatrixXd m0 = m.J.rightCols(n);
+      EXPECT_LT((sys->mass() - 0.5 * (m0 + m0.transpose())).cwiseAbs().maxCoeff() /
+                    m0.cwiseAbs().maxCoeff(),
+                1e-13);
+    }
+}
+
+}  // namespace
+}  // namespace rotoraero
