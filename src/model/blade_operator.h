@@ -85,21 +85,22 @@ class BladeOperator {
                     const std::array<T, 3>* inflow = nullptr,
                     std::array<T, 3>* disc_loads = nullptr) const;
 
-  // The coefficients of Coefficients (`coeffs`, and `disc_loads` if non-null) with their
-  // Jacobians with respect to z = [y, y', y''] (and the inflow states d, appended, when
-  // `inflow` is non-null), where field f at station g is s.row(g * kNumFields + f) times y
-  // (its rates the same row times y', y''): `dcoeffs` (ns * kNumFields) x nz, row
-  // g * kNumFields + f, and `ddisc` 3 x nz if `disc_loads` is non-null. `fields` are the
-  // jets of those fields. Each station's terms depend only on kNumLocalInputs local inputs
-  // (its fields' jets, its foreshortening's jet, the inflow states): they are differentiated
-  // by forward AD in those inputs, and the chain rule through s, the foreshortening (an
-  // inboard integral) and the tension (an outboard integral) gives the Jacobians.
+  // The coefficients of Coefficients (`coeffs`, and `disc_loads` if non-null) and the
+  // Jacobians, with respect to z = [y, y', y''] (and the inflow states d, appended, when
+  // `inflow` is non-null), of the generalized forces Q = sum_g w_g S_g^T c_g (`dforces`,
+  // n x nz) and of the disc loads (`ddisc`, 3 x nz, if `disc_loads` is non-null), where
+  // S_g, the rows g * kNumFields .. of `s`, maps y to the fields at station g (and y', y''
+  // to their rates); `fields` are the jets of those fields. Each station's terms depend only
+  // on kNumLocalInputs local inputs (its fields' jets, its foreshortening's jet, the inflow
+  // states): they are differentiated by forward AD in those inputs, and the chain rule
+  // through S_g, the foreshortening (an inboard integral) and the tension (an outboard
+  // integral) gives the Jacobians.
   void CoefficientJacobian(double psi, const OperatingPoint& op,
                            const std::vector<std::array<Jet<double>, kNumFields>>& fields,
                            const Eigen::MatrixXd& s, const OperatorTerms& terms,
                            const std::array<double, 3>* inflow,
                            std::vector<std::array<double, kNumFields>>* coeffs,
-                           Eigen::MatrixXd* dcoeffs, std::array<double, 3>* disc_loads = nullptr,
+                           Eigen::MatrixXd* dforces, std::array<double, 3>* disc_loads = nullptr,
                            Eigen::MatrixXd* ddisc = nullptr) const;
 
   // Section aerodynamic kinematics at station g (for output and tests); `inflow` as in

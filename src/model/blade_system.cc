@@ -75,9 +75,9 @@ void BladeSystem::ResidualJacobianAd(double psi, const Eigen::VectorXd& y,
   std::vector<std::array<Jet<double>, kNumFields>> jets;
   FieldJets(y, yd, ydd, &jets);
   std::vector<std::array<double, kNumFields>> c;
-  Eigen::MatrixXd dc;
-  op_.CoefficientJacobian(psi, point_, jets, s_, terms, nullptr, &c, &dc);
-  *J = -(g_ * dc);
+  Eigen::MatrixXd dq;
+  op_.CoefficientJacobian(psi, point_, jets, s_, terms, nullptr, &c, &dq);
+  *J = -dq;
   if (R) {
     // The values are those of ResidualValue: the same operations on the same doubles.
     Eigen::Map<const Eigen::VectorXd> cv(c.data()->data(), ns_ * kNumFields);
@@ -139,9 +139,9 @@ void BladeSystem::InflowResidual(double psi, const Eigen::VectorXd& y, const Eig
   std::vector<std::array<double, kNumFields>> c;
   const std::array<double, 3> inflow = {d(0), d(1), d(2)};
   std::array<double, 3> loads;
-  Eigen::MatrixXd dc, dl;
-  op_.CoefficientJacobian(psi, point_, jets, s_, options_.terms, &inflow, &c, &dc, &loads, &dl);
-  J->topRows(n_) = -(g_ * dc);
+  Eigen::MatrixXd dq, dl;
+  op_.CoefficientJacobian(psi, point_, jets, s_, options_.terms, &inflow, &c, &dq, &loads, &dl);
+  J->topRows(n_) = -dq;
   J->bottomRows(3) = dl;
 }
 
