@@ -11,6 +11,80 @@
 
 namespace rotoraero {
 
+namespace {
+
+// Forward AD through the whole operator (BladeOperator::Coefficients) costs one pass per
+// kAdChunk of the 3n (3n + 3 with inflow) inputs; the station-local AD
+// (BladeOperator::CoefficientJacobian) three passes per station and the chain rule. One
+// Jacobian (bench/blade_system_bench, CPU medians of 5-9 on the shared 2-core machine,
+// load 3.5-5): 6 modes (3 passes) 121-145 us whole against 205 us local; 12 modes (5
+// passes) 206-258 us whole, 210-255 us local, the same within the noise; nodal (30 dofs,
+// 12 passes) 556-710 us whole, 229-300 us local. The station-local AD serves from 6 passes
+// (bases of 14 modes and more, the nodal model).
+constexpr int kStationLocalPasses = 6;
+bool StationLocal(int inputs) { return (inputs + kAdChunk - 1) / kAdChunk >= kStationLocalPasses; }
+
+// Q = sum_g w_g S_g^T c_g (Q = g c), its Jacobian `dforces` with respect to
+// z = [y, y', y''] (and the inflow states d when `d` is non-null) and the disc loads with
+// theirs (if `disc` is non-null), by forward AD through the whole operator: input j of z
+// seeded at every station through the field map s (row g * kNumFields + f is field f at
+// station g), kAdChunk inputs per pass.
+void WholeOperatorAd(const BladeOperator& op, double psi, const OperatingPoint& point,
+                     const Eigen::MatrixXd& s, const Eigen::MatrixXd& g,
+                     const std::vector<std::array<Jet<double>, kNumFields>>& fields,
+                     const OperatorTerms& terms, const std::array<double, 3>* d,
+                     std::vector<std::array<double, kNumFields>>* coeffs, Eigen::MatrixXd* dforces,
+                     std::array<double, 3>* disc, Eigen::MatrixXd* ddisc) {
+  const int n = static_cast<int>(s.cols()), ns = static_cast<int>(fields.size());
+  const int nin = 3 * n + (d ? 3 : 0);
+  dforces->resize(n, nin);
+  if (disc) ddisc->resize(3, nin);
+  std::vector<std::array<Jet<Ad>, kNumFields>> jets(ns);
+  std::vector<std::array<Ad, kNumFields>> c;
+  std::array<Ad, 3> inflow, loads;
+  Eigen::MatrixXd dc(ns * kNumFields, kAdChunk);
+  for (int k0 = 0; k0 < nin; k0 += kAdChunk) {
+    const int nk = std::min(kAdChunk, nin - k0);
+    for (int k = 0; k < ns; ++k)
+      for (int f = 0; f < kNumFields; ++f)
+        jets[k][f] = {Ad(fields[k][f].v, AdVector::Zero()), Ad(fields[k][f].d, AdVector::Zero()),
+                      Ad(fields[k][f].dd, AdVector::Zero())};
+    for (int i = 0; i < nk; ++i) {
+      const int j = k0 + i;
+      if (j >= 3 * n) break;
+      const int part = j / n;
+      const auto col = s.col(j % n);
+      for (int k = 0; k < ns; ++k)
+        for (int f = 0; f < kNumFields; ++f) {
+          Jet<Ad>& jt = jets[k][f];
+          Ad& x = part == 0 ? jt.v : part == 1 ? jt.d : jt.dd;
+          x.derivatives()(i) = col(k * kNumFields + f);
+        }
+    }
+    if (d)
+      // Inputs j in [3n, 3n + 3) are the inflow states d_(j - 3n).
+      for (int k = 0; k < 3; ++k) {
+        inflow[k] = Ad((*d)[k], AdVector::Zero());
+        const int i = 3 * n + k - k0;
+        if (i >= 0 && i < nk) inflow[k].derivatives()(i) = 1.0;
+      }
+    op.Coefficients(psi, point, jets, &c, terms, d ? &inflow : nullptr, disc ? &loads : nullptr);
+    for (int r = 0; r < ns * kNumFields; ++r)
+      dc.row(r) = c[r / kNumFields][r % kNumFields].derivatives().transpose();
+    dforces->middleCols(k0, nk) = g * dc.leftCols(nk);
+    if (disc)
+      for (int k = 0; k < 3; ++k)
+        ddisc->block(k, k0, 1, nk) = loads[k].derivatives().head(nk).transpose();
+  }
+  coeffs->resize(ns);
+  for (int r = 0; r < ns * kNumFields; ++r)
+    (*coeffs)[r / kNumFields][r % kNumFields] = c[r / kNumFields][r % kNumFields].value();
+  if (disc)
+    for (int k = 0; k < 3; ++k) (*disc)[k] = loads[k].value();
+}
+
+}  // namespace
+
 BladeSystem::BladeSystem(BladeOperator op, const OperatingPoint& point, Eigen::MatrixXd basis,
                          ModeReference modes, const BladeSystemOptions& options)
     : op_(std::move(op)),
@@ -76,7 +150,10 @@ void BladeSystem::ResidualJacobianAd(double psi, const Eigen::VectorXd& y,
   FieldJets(y, yd, ydd, &jets);
   std::vector<std::array<double, kNumFields>> c;
   Eigen::MatrixXd dq;
-  op_.CoefficientJacobian(psi, point_, jets, s_, terms, nullptr, &c, &dq);
+  if (StationLocal(3 * n_))
+    op_.CoefficientJacobian(psi, point_, jets, s_, terms, nullptr, &c, &dq);
+  else
+    WholeOperatorAd(op_, psi, point_, s_, g_, jets, terms, nullptr, &c, &dq, nullptr, nullptr);
   *J = -dq;
   if (R) {
     // The values are those of ResidualValue: the same operations on the same doubles.
@@ -140,7 +217,10 @@ void BladeSystem::InflowResidual(double psi, const Eigen::VectorXd& y, const Eig
   const std::array<double, 3> inflow = {d(0), d(1), d(2)};
   std::array<double, 3> loads;
   Eigen::MatrixXd dq, dl;
-  op_.CoefficientJacobian(psi, point_, jets, s_, options_.terms, &inflow, &c, &dq, &loads, &dl);
+  if (StationLocal(nin))
+    op_.CoefficientJacobian(psi, point_, jets, s_, options_.terms, &inflow, &c, &dq, &loads, &dl);
+  else
+    WholeOperatorAd(op_, psi, point_, s_, g_, jets, options_.terms, &inflow, &c, &dq, &loads, &dl);
   J->topRows(n_) = -dq;
   J->bottomRows(3) = dl;
 }

@@ -1,6 +1,7 @@
 // The elastic blade's Jacobians by station-local AD (BladeOperator::CoefficientJacobian)
-// against forward AD through the whole operator (the n or 3n + 3 inputs seeded in chunks,
-// the method they replace): the residual's Jacobian, the dynamic-inflow Jacobian with the
+// and BladeSystem's (station-local AD for large bases, AD through the whole operator for
+// small ones) against forward AD through the whole operator (the 3n or 3n + 3 inputs
+// seeded in chunks): the residual's Jacobian, the dynamic-inflow Jacobian with the
 // disc loads and the structural mass M0, in modal and nodal coordinates, with the
 // quasi-steady and the table section models. Both are exact, so they agree to round-off.
 #include <gtest/gtest.h>
@@ -22,6 +23,56 @@ struct Reference {
   Eigen::MatrixXd J;  // rows [R; D] (D only with inflow), columns [y, y', y'', d]
 };
 
+// The field maps of BladeSystem: row g * kNumFields + f of s is field f at station g,
+// Q = g c.
+struct Maps {
+  Eigen::MatrixXd s, g;
+};
+Maps FieldMaps(const BladeSystem& sys) {
+  const Mesh& mesh = sys.blade_operator().mesh();
+  const int n = sys.num_coordinates(), ns = mesh.num_stations();
+  Maps m{Eigen::MatrixXd(ns * kNumFields, n), Eigen::MatrixXd(n, ns * kNumFields)};
+  for (int f = 0; f < kNumFields; ++f) {
+    const Eigen::MatrixXd sf = mesh.field(Field(f)) * sys.basis();
+    for (int k = 0; k < ns; ++k) {
+      m.s.row(k * kNumFields + f) = sf.row(k);
+      m.g.col(k * kNumFields + f) = mesh.stations()[k].weight * sf.row(k).transpose();
+    }
+  }
+  return m;
+}
+
+// BladeOperator::CoefficientJacobian itself (BladeSystem takes it for large bases only).
+Reference StationLocalAd(const BladeSystem& sys, double psi, const Eigen::VectorXd& y,
+                         const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
+                         const Eigen::Vector3d* d, const OperatorTerms& terms) {
+  const Maps maps = FieldMaps(sys);
+  const int n = sys.num_coordinates(), ns = sys.blade_operator().mesh().num_stations();
+  const Eigen::VectorXd z[3] = {maps.s * y, maps.s * yd, maps.s * ydd};
+  std::vector<std::array<Jet<double>, kNumFields>> jets(ns);
+  for (int r = 0; r < ns * kNumFields; ++r)
+    jets[r / kNumFields][r % kNumFields] = {z[0](r), z[1](r), z[2](r)};
+  const std::array<double, 3> inflow =
+      d ? std::array<double, 3>{(*d)(0), (*d)(1), (*d)(2)} : std::array<double, 3>{};
+  std::vector<std::array<double, kNumFields>> c;
+  std::array<double, 3> loads;
+  Eigen::MatrixXd dq, dl;
+  sys.blade_operator().CoefficientJacobian(psi, sys.operating_point(), jets, maps.s, terms,
+                                           d ? &inflow : nullptr, &c, &dq, d ? &loads : nullptr,
+                                           d ? &dl : nullptr);
+  Reference out;
+  Eigen::VectorXd cv(ns * kNumFields);
+  for (int r = 0; r < ns * kNumFields; ++r) cv(r) = c[r / kNumFields][r % kNumFields];
+  out.R = -(maps.g * cv);
+  out.J.resize(n + (d ? 3 : 0), dq.cols());
+  out.J.topRows(n) = -dq;
+  if (d) {
+    out.J.bottomRows(3) = dl;
+    out.D = {loads[0], loads[1], loads[2]};
+  }
+  return out;
+}
+
 // Forward AD through BladeOperator::Coefficients with every input z = [y, y', y'', d]
 // seeded at every station through the field maps, kAdChunk inputs per pass.
 Reference WholeOperatorAd(const BladeSystem& sys, double psi, const Eigen::VectorXd& y,
@@ -30,14 +81,9 @@ Reference WholeOperatorAd(const BladeSystem& sys, double psi, const Eigen::Vecto
   const BladeOperator& op = sys.blade_operator();
   const Mesh& mesh = op.mesh();
   const int n = sys.num_coordinates(), ns = mesh.num_stations();
-  Eigen::MatrixXd s(ns * kNumFields, n), g(n, ns * kNumFields);
-  for (int f = 0; f < kNumFields; ++f) {
-    const Eigen::MatrixXd sf = mesh.field(Field(f)) * sys.basis();
-    for (int k = 0; k < ns; ++k) {
-      s.row(k * kNumFields + f) = sf.row(k);
-      g.col(k * kNumFields + f) = mesh.stations()[k].weight * sf.row(k).transpose();
-    }
-  }
+  const Maps maps = FieldMaps(sys);
+  const Eigen::MatrixXd& s = maps.s;
+  const Eigen::MatrixXd& g = maps.g;
   const Eigen::VectorXd z[3] = {s * y, s * yd, s * ydd};
   const int nin = 3 * n + (d ? 3 : 0);
   Reference ref;
@@ -153,8 +199,12 @@ TEST(BladeSystemJacobianTest, StationLocalAdIsTheWholeOperatorAd) {
         const Reference ref = WholeOperatorAd(*sys, psi, y, yd, ydd, nullptr, {});
         // The values come from the same operations on the same doubles.
         EXPECT_EQ(R, ref.R);
-        for (int p = 0; p < 3; ++p)
+        const Reference local = StationLocalAd(*sys, psi, y, yd, ydd, nullptr, {});
+        EXPECT_EQ(local.R, ref.R);
+        for (int p = 0; p < 3; ++p) {
           EXPECT_LT(BlockError(J, ref.J, 0, n, p * n, n), 1e-13) << "part " << p;
+          EXPECT_LT(BlockError(local.J, ref.J, 0, n, p * n, n), 1e-13) << "local, part " << p;
+        }
 
         // With the inflow states and the disc loads (model/dynamic_inflow.h).
         const Eigen::Vector3d d(0.01, -0.004, 0.006);
@@ -165,10 +215,15 @@ TEST(BladeSystemJacobianTest, StationLocalAdIsTheWholeOperatorAd) {
         const Reference refi = WholeOperatorAd(*sys, psi, y, yd, ydd, &d, {});
         EXPECT_EQ(Ri, refi.R);
         EXPECT_EQ(D, refi.D);
+        const Reference locali = StationLocalAd(*sys, psi, y, yd, ydd, &d, {});
+        EXPECT_EQ(locali.R, refi.R);
+        EXPECT_EQ(locali.D, refi.D);
         for (int p = 0; p < 4; ++p) {
           const int nc = p < 3 ? n : 3;
-          EXPECT_LT(BlockError(Ji, refi.J, 0, n, p * n, nc), 1e-13) << "R, part " << p;
-          EXPECT_LT(BlockError(Ji, refi.J, n, 3, p * n, nc), 1e-13) << "D, part " << p;
+          for (const Eigen::MatrixXd* j : {static_cast<const Eigen::MatrixXd*>(&Ji), &locali.J}) {
+            EXPECT_LT(BlockError(*j, refi.J, 0, n, p * n, nc), 1e-13) << "R, part " << p;
+            EXPECT_LT(BlockError(*j, refi.J, n, 3, p * n, nc), 1e-13) << "D, part " << p;
+          }
         }
       }
       // The structural mass M0 (inertia only, about the undeformed blade at psi = 0).
@@ -176,6 +231,9 @@ TEST(BladeSystemJacobianTest, StationLocalAdIsTheWholeOperatorAd) {
       const Reference m = WholeOperatorAd(
           *sys, 0.0, z, z, z, nullptr, {.inertia = true, .elastic = false, .aerodynamic = false});
       const Eigen::MatrixXd m0 = m.J.rightCols(n);
+      const Reference ml = StationLocalAd(
+          *sys, 0.0, z, z, z, nullptr, {.inertia = true, .elastic = false, .aerodynamic = false});
+      EXPECT_LT(BlockError(ml.J, m.J, 0, n, 0, 3 * n), 1e-13);
       EXPECT_LT((sys->mass() - 0.5 * (m0 + m0.transpose())).cwiseAbs().maxCoeff() /
                     m0.cwiseAbs().maxCoeff(),
                 1e-13);
