@@ -428,8 +428,9 @@ void BladeOperator::CoefficientJacobian(
 
   // The chain rule to z = [y, y', y'', d]: part p of field f at station g is
   // s.row(g * kNumFields + f) times part p of z, and Q = sum_g w_g S_g^T c_g with S_g the
-  // station's rows of s. Only the columns `cols` of S_g that are not zero are carried (the
-  // element's degrees of freedom in nodal coordinates; all in modal ones).
+  // station's rows of s. Only the non-zero columns of S_g are carried, as runs of
+  // consecutive columns (the element's degrees of freedom in nodal coordinates; all in modal
+  // ones).
   //   dc_g = sum_p L_g^p S_g dz_p + L_g^u du_g + t_g dN_g + L_g^d dd,
   // with the foreshortening's du[c] = (inboard integral) di[c], di[c] the derivative of its
   // integrand's part c, and the tension's dN = -(outboard integral) dP0_x (AddTension's
