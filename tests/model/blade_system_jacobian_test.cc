@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "aero/c81.h"
 #include "core/constants.h"
@@ -141,7 +143,7 @@ double BlockError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int r0, in
 
 // A hingeless blade with offsets, twist, trapeze, precone and root offset, so every term
 // of the operator is active, at a forward-flight operating point.
-std::unique_ptr<BladeSystem> MakeBlade(const Structure& s, Coordinates coordinates,
+std::unique_ptr<BladeSystem> MakeBlade(const Structure& s, Coordinates coordinates, int modes,
                                        const AeroOptions& aero) {
   const OperatingPoint op{.theta0 = 8.0 * kDegToRad,
                           .theta1c = 1.0 * kDegToRad,
@@ -150,8 +152,8 @@ std::unique_ptr<BladeSystem> MakeBlade(const Structure& s, Coordinates coordinat
                           .lambda = 0.02,
                           .lambda_c = 0.01,
                           .lambda_s = -0.005};
-  return MakeBladeSystem(s, RotorProperties{}, aero, {.modes = 6, .coordinates = coordinates}, op,
-                         BladeSystemOptions{});
+  return MakeBladeSystem(s, RotorProperties{}, aero, {.modes = modes, .coordinates = coordinates},
+                         op, BladeSystemOptions{});
 }
 
 Structure MakeStructure() {
@@ -176,9 +178,12 @@ TEST(BladeSystemJacobianTest, StationLocalAdIsTheWholeOperatorAd) {
   table.model = SectionModelType::kTable;
   table.table = std::make_shared<const AirfoilTable>(
       ReadC81File(std::string(ROTORAERO_SOURCE_DIR) + "/cases/airfoils/naca0012.c81"));
-  for (Coordinates coordinates : {Coordinates::kModal, Coordinates::kNodal})
+  // 6 modes: BladeSystem takes the whole-operator AD; 14 modes and nodal: the station-local.
+  const std::vector<std::pair<Coordinates, int>> bases = {
+      {Coordinates::kModal, 6}, {Coordinates::kModal, 14}, {Coordinates::kNodal, 6}};
+  for (const auto& [coordinates, modes] : bases)
     for (const AeroOptions& aero : {AeroOptions{}, table}) {
-      const auto sys = MakeBlade(s, coordinates, aero);
+      const auto sys = MakeBlade(s, coordinates, modes, aero);
       const int n = sys->num_coordinates();
       SCOPED_TRACE(std::to_string(n) + " coordinates, " + SectionModelName(aero.model));
       // Deflections of a few per cent in modal coordinates (mass-normalized modes), a
