@@ -13,30 +13,74 @@ namespace rotoraero {
 
 namespace {
 
-// Seeds the AD directions k0 .. k0 + nk - 1 of the station fields: input j in [0, n) is
-// y_j, [n, 2n) y'_j, [2n, 3n) y''_j (n = s.cols(); inputs past 3n get no field seed).
-// Row g * kNumFields + f of `s` is field f at station g.
-void SeedDirections(const Eigen::MatrixXd& s, int k0, int nk,
-                    std::vector<std::array<Jet<Ad>, kNumFields>>* jets) {
-  const int n = static_cast<int>(s.cols());
-  for (auto& station : *jets)
-    for (Jet<Ad>& jt : station) {
-      jt.v.derivatives().setZero();
-      jt.d.derivatives().setZero();
-      jt.dd.derivatives().setZero();
+// Forward AD through the whole operator (BladeOperator::Coefficients) costs one pass per
+// kAdChunk of the 3n (3n + 3 with inflow) inputs; the station-local AD
+// (BladeOperator::CoefficientJacobian) three passes per station and the chain rule. One
+// Jacobian (bench/blade_system_bench, CPU medians of 5-9 on the shared 2-core machine,
+// load 3.5-5): 6 modes (3 passes) 121-145 us whole against 205 us local; 12 modes (5
+// passes) 206-258 us whole, 210-255 us local, the same within the noise; nodal (30 dofs,
+// 12 passes) 556-710 us whole, 229-300 us local. The station-local AD serves from 6 passes
+// (bases of 14 modes and more, the nodal model).
+constexpr int kStationLocalPasses = 6;
+bool StationLocal(int inputs) { return (inputs + kAdChunk - 1) / kAdChunk >= kStationLocalPasses; }
+
+// Q = sum_g w_g S_g^T c_g (Q = g c), its Jacobian `dforces` with respect to
+// z = [y, y', y''] (and the inflow states d when `d` is non-null) and the disc loads with
+// theirs (if `disc` is non-null), by forward AD through the whole operator: input j of z
+// seeded at every station through the field map s (row g * kNumFields + f is field f at
+// station g), kAdChunk inputs per pass.
+void WholeOperatorAd(const BladeOperator& op, double psi, const OperatingPoint& point,
+                     const Eigen::MatrixXd& s, const Eigen::MatrixXd& g,
+                     const std::vector<std::array<Jet<double>, kNumFields>>& fields,
+                     const OperatorTerms& terms, const std::array<double, 3>* d,
+                     std::vector<std::array<double, kNumFields>>* coeffs, Eigen::MatrixXd* dforces,
+                     std::array<double, 3>* disc, Eigen::MatrixXd* ddisc) {
+  const int n = static_cast<int>(s.cols()), ns = static_cast<int>(fields.size());
+  const int nin = 3 * n + (d ? 3 : 0);
+  dforces->resize(n, nin);
+  if (disc) ddisc->resize(3, nin);
+  std::vector<std::array<Jet<Ad>, kNumFields>> jets(ns);
+  std::vector<std::array<Ad, kNumFields>> c;
+  std::array<Ad, 3> inflow, loads;
+  Eigen::MatrixXd dc(ns * kNumFields, kAdChunk);
+  for (int k0 = 0; k0 < nin; k0 += kAdChunk) {
+    const int nk = std::min(kAdChunk, nin - k0);
+    for (int k = 0; k < ns; ++k)
+      for (int f = 0; f < kNumFields; ++f)
+        jets[k][f] = {Ad(fields[k][f].v, AdVector::Zero()), Ad(fields[k][f].d, AdVector::Zero()),
+                      Ad(fields[k][f].dd, AdVector::Zero())};
+    for (int i = 0; i < nk; ++i) {
+      const int j = k0 + i;
+      if (j >= 3 * n) break;
+      const int part = j / n;
+      const auto col = s.col(j % n);
+      for (int k = 0; k < ns; ++k)
+        for (int f = 0; f < kNumFields; ++f) {
+          Jet<Ad>& jt = jets[k][f];
+          Ad& x = part == 0 ? jt.v : part == 1 ? jt.d : jt.dd;
+          x.derivatives()(i) = col(k * kNumFields + f);
+        }
     }
-  for (int i = 0; i < nk; ++i) {
-    const int j = k0 + i;
-    if (j >= 3 * n) break;
-    const int part = j / n;
-    const auto col = s.col(j % n);
-    for (size_t g = 0; g < jets->size(); ++g)
-      for (int f = 0; f < kNumFields; ++f) {
-        Jet<Ad>& jt = (*jets)[g][f];
-        Ad& x = part == 0 ? jt.v : part == 1 ? jt.d : jt.dd;
-        x.derivatives()(i) = col(static_cast<int>(g) * kNumFields + f);
+    if (d)
+      // Inputs j in [3n, 3n + 3) are the inflow states d_(j - 3n).
+      for (int k = 0; k < 3; ++k) {
+        inflow[k] = Ad((*d)[k], AdVector::Zero());
+        const int i = 3 * n + k - k0;
+        if (i >= 0 && i < nk) inflow[k].derivatives()(i) = 1.0;
       }
+    op.Coefficients(psi, point, jets, &c, terms, d ? &inflow : nullptr, disc ? &loads : nullptr);
+    for (int r = 0; r < ns * kNumFields; ++r)
+      dc.row(r) = c[r / kNumFields][r % kNumFields].derivatives().transpose();
+    dforces->middleCols(k0, nk) = g * dc.leftCols(nk);
+    if (disc)
+      for (int k = 0; k < 3; ++k)
+        ddisc->block(k, k0, 1, nk) = loads[k].derivatives().head(nk).transpose();
   }
+  coeffs->resize(ns);
+  for (int r = 0; r < ns * kNumFields; ++r)
+    (*coeffs)[r / kNumFields][r % kNumFields] = c[r / kNumFields][r % kNumFields].value();
+  if (disc)
+    for (int k = 0; k < 3; ++k) (*disc)[k] = loads[k].value();
 }
 
 }  // namespace
@@ -102,24 +146,18 @@ void BladeSystem::ResidualJacobianAd(double psi, const Eigen::VectorXd& y,
                                      const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
                                      const OperatorTerms& terms, Eigen::MatrixXd* J,
                                      Eigen::VectorXd* R) const {
-  const int nin = 3 * n_;
-  J->resize(n_, nin);
-  std::vector<std::array<Jet<Ad>, kNumFields>> jets;
+  std::vector<std::array<Jet<double>, kNumFields>> jets;
   FieldJets(y, yd, ydd, &jets);
-  std::vector<std::array<Ad, kNumFields>> c;
-  Eigen::MatrixXd dc(ns_ * kNumFields, kAdChunk);
-  for (int k0 = 0; k0 < nin; k0 += kAdChunk) {
-    const int nk = std::min(kAdChunk, nin - k0);
-    SeedDirections(s_, k0, nk, &jets);
-    op_.Coefficients(psi, point_, jets, &c, terms);
-    for (int r = 0; r < ns_ * kNumFields; ++r)
-      dc.row(r) = c[r / kNumFields][r % kNumFields].derivatives().transpose();
-    J->middleCols(k0, nk) = -(g_ * dc.leftCols(nk));
-  }
+  std::vector<std::array<double, kNumFields>> c;
+  Eigen::MatrixXd dq;
+  if (StationLocal(3 * n_))
+    op_.CoefficientJacobian(psi, point_, jets, s_, terms, nullptr, &c, &dq);
+  else
+    WholeOperatorAd(op_, psi, point_, s_, g_, jets, terms, nullptr, &c, &dq, nullptr, nullptr);
+  *J = -dq;
   if (R) {
     // The values are those of ResidualValue: the same operations on the same doubles.
-    Eigen::VectorXd cv(ns_ * kNumFields);
-    for (int r = 0; r < ns_ * kNumFields; ++r) cv(r) = c[r / kNumFields][r % kNumFields].value();
+    Eigen::Map<const Eigen::VectorXd> cv(c.data()->data(), ns_ * kNumFields);
     *R = -(g_ * cv);
   }
 }
@@ -173,28 +211,18 @@ void BladeSystem::InflowResidual(double psi, const Eigen::VectorXd& y, const Eig
     }
     return;
   }
-  std::vector<std::array<Jet<Ad>, kNumFields>> jets;
+  std::vector<std::array<Jet<double>, kNumFields>> jets;
   FieldJets(y, yd, ydd, &jets);
-  std::vector<std::array<Ad, kNumFields>> c;
-  std::array<Ad, 3> inflow, loads;
-  Eigen::MatrixXd dc(ns_ * kNumFields, kAdChunk);
-  Eigen::MatrixXd dl(3, kAdChunk);
-  for (int k0 = 0; k0 < nin; k0 += kAdChunk) {
-    const int nk = std::min(kAdChunk, nin - k0);
-    // Inputs j in [3n, 3n + 3) are the inflow states d_(j - 3n), seeded below.
-    SeedDirections(s_, k0, nk, &jets);
-    for (int k = 0; k < 3; ++k) {
-      inflow[k] = Ad(d(k), AdVector::Zero());
-      const int i = 3 * n_ + k - k0;
-      if (i >= 0 && i < nk) inflow[k].derivatives()(i) = 1.0;
-    }
-    op_.Coefficients(psi, point_, jets, &c, options_.terms, &inflow, &loads);
-    for (int r = 0; r < ns_ * kNumFields; ++r)
-      dc.row(r) = c[r / kNumFields][r % kNumFields].derivatives().transpose();
-    for (int k = 0; k < 3; ++k) dl.row(k) = loads[k].derivatives().transpose();
-    J->block(0, k0, n_, nk) = -(g_ * dc.leftCols(nk));
-    J->block(n_, k0, 3, nk) = dl.leftCols(nk);
-  }
+  std::vector<std::array<double, kNumFields>> c;
+  const std::array<double, 3> inflow = {d(0), d(1), d(2)};
+  std::array<double, 3> loads;
+  Eigen::MatrixXd dq, dl;
+  if (StationLocal(nin))
+    op_.CoefficientJacobian(psi, point_, jets, s_, options_.terms, &inflow, &c, &dq, &loads, &dl);
+  else
+    WholeOperatorAd(op_, psi, point_, s_, g_, jets, options_.terms, &inflow, &c, &dq, &loads, &dl);
+  J->topRows(n_) = -dq;
+  J->bottomRows(3) = dl;
 }
 
 void BladeSystem::Residual(double psi, const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
