@@ -37,7 +37,8 @@ struct SolutionOptions {
   FloquetAlgorithm floquet = QuasilinearizationOptions{}.floquet;
   double ql_tolerance = QuasilinearizationOptions{}.tolerance;
   int ql_max_iterations = QuasilinearizationOptions{}.max_iterations;
-  int samples = QuasilinearizationOptions{}.samples;  // linearization samples per period
+  int samples = QuasilinearizationOptions{}.samples;             // linearization samples per period
+  bool locate_jumps = QuasilinearizationOptions{}.locate_jumps;  // docs/solvers.md Eq. P6
   SolutionMethod method = QuasilinearizationOptions{}.method;
 };
 

@@ -261,13 +261,12 @@ TraceCheck CheckTrace(const QuasilinearizationReport& response) {
   if (n == 0 || response.linearization.dimension() != n * n) return t;
   t.sum_exponents = 0.0;
   for (const FloquetExponent& e : response.exponents()) t.sum_exponents += e.zeta;
-  // Liouville: ln det Phi(2 pi) = int_0^2pi tr B dpsi, so sum eta = mean of tr B (per rev);
-  // the mean of the samples is that of the trigonometric interpolant.
-  const Eigen::MatrixXd& samples = response.linearization.sample_matrix();
+  // Liouville: ln det Phi(2 pi) = int_0^2pi tr B dpsi, so sum eta = mean of tr B (per rev),
+  // the mean of the interpolant (with its jumps, docs/solvers.md Eq. P6).
+  const Eigen::VectorXd mean = response.linearization.Mean();
   double trace = 0.0;
-  for (int j = 0; j < samples.cols(); ++j)
-    for (int i = 0; i < n; ++i) trace += samples(i * n + i, j);
-  t.mean_trace = trace / samples.cols();
+  for (int i = 0; i < n; ++i) trace += mean(i * n + i);
+  t.mean_trace = trace;
   return t;
 }
 

@@ -167,6 +167,13 @@ void PeriodicInterpolant::Evaluate(double psi, Eigen::VectorXd* x, Eigen::Vector
   }
 }
 
+Eigen::VectorXd PeriodicInterpolant::Mean() const {
+  ROTORAERO_ASSERT(n_ > 0);
+  Eigen::VectorXd mean = coefficients_.col(0);
+  if (slope_jumps_.size() > 0) mean += slope_jumps_.rowwise().sum() * (kPi / 6.0);
+  return mean;
+}
+
 void PeriodicInterpolant::EvaluateMany(const std::vector<double>& psi, Eigen::MatrixXd* x) const {
   ROTORAERO_ASSERT(n_ > 0);
   const int k_max = static_cast<int>(coefficients_.cols()) / 2 - 1;

@@ -47,6 +47,9 @@ class PeriodicInterpolant {
   int dimension() const { return static_cast<int>(coefficients_.rows()); }
   // Value and derivative at psi (any real psi); either may be null.
   void Evaluate(double psi, Eigen::VectorXd* x, Eigen::VectorXd* xdot) const;
+  // The interpolant's mean over a period: the remainder's, plus pi / 6 per slope jump
+  // (the mean of G; H has mean zero).
+  Eigen::VectorXd Mean() const;
   // Values at many azimuths: column j of *x is the value at psi[j] (one matrix product).
   void EvaluateMany(const std::vector<double>& psi, Eigen::MatrixXd* x) const;
   // The stored sample j.

@@ -151,6 +151,7 @@ class Linearization {
       }
       table_ = PeriodicInterpolant(table, jumps_, jumps, slope_jumps);
       jump_values_ = jumps;
+      slope_values_ = slope_jumps;
     }
   }
 
@@ -199,7 +200,12 @@ class Linearization {
 
   // B at equally spaced azimuths: the table, or `samples` direct evaluations.
   PeriodicInterpolant Table(int samples) {
-    if (!table_.empty()) return PeriodicInterpolant(table_.sample_matrix().topRows(n_ * n_));
+    if (!table_.empty()) {
+      const int b = n_ * n_;
+      if (jumps_.empty()) return PeriodicInterpolant(table_.sample_matrix().topRows(b));
+      return PeriodicInterpolant(table_.sample_matrix().topRows(b), jumps_, jump_values_.topRows(b),
+                                 slope_values_.topRows(b));
+    }
     Eigen::MatrixXd table(n_ * n_, samples);
     Eigen::MatrixXd B(n_, n_);
     Eigen::VectorXd f(n_);
@@ -311,7 +317,8 @@ class Linearization {
   Eigen::MatrixXd dFdq_, dFdqdot_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   PeriodicInterpolant table_;
-  Eigen::MatrixXd jump_values_;  // the jumps of [vec(B); f] at jumps_ (samples > 0)
+  Eigen::MatrixXd jump_values_;   // the jumps of [vec(B); f] at jumps_ (samples > 0)
+  Eigen::MatrixXd slope_values_;  // and of their psi-derivatives
   Eigen::VectorXd entries_;
   Eigen::MatrixXd B_;  // work of EvaluateMany with samples = 0
   Eigen::VectorXd f_;

@@ -46,12 +46,17 @@ double MaxDifference(const AnalysisResult& a, const AnalysisResult& b) {
 
 // The thin-airfoil table is the exact-angle quasi-steady model (docs/theory.md
 // Eq. (T9)), so their exponents agree to the table's 5 digits; the default small-angle
-// form differs by the second-order terms it drops (reported, not asserted).
+// form differs by the second-order terms it drops (reported, not asserted). Both with the
+// plain interpolant (solution.locate_jumps = false): at u_T = 0 the quasi-steady loads
+// jump cleanly, while the table's angle of attack turns through +-90 deg within 1e-5 rad
+// of the crossing, which the jump location leaves to the plain interpolant
+// (docs/solvers.md Eq. P6), so with it on the two would differ by the tabulation, 1.4e-5.
 TEST(AeroTableTest, ThinAirfoilTableReproducesTheExactAngleQuasiSteadyExponents) {
-  Case exact = Baseline("stiff-inplane");
+  Case exact = Baseline("stiff-inplane", {"solution.locate_jumps=false"});
   exact.aero.angles = AngleForm::kExact;
-  const Case table = Baseline(
-      "stiff-inplane", {"aero.model=table", "aero.table=" + kCases + "airfoils/thin-airfoil.c81"});
+  const Case table =
+      Baseline("stiff-inplane", {"solution.locate_jumps=false", "aero.model=table",
+                                 "aero.table=" + kCases + "airfoils/thin-airfoil.c81"});
   const AnalysisResult re = AnalyzeAt(exact, 0.3), rt = AnalyzeAt(table, 0.3);
   const double d = MaxDifference(re, rt);
   EXPECT_LT(d, 1e-5);

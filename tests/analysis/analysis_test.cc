@@ -54,22 +54,31 @@ TEST(AnalysisTest, HoverExponentsAreEigenvaluesOfTheLinearizedSystem) {
   }
 }
 
-// Both baselines converge from the rigid blade, with quadratic convergence in the
-// last iterations (changes at least squared, up to the integration floor).
-TEST(AnalysisTest, BaselinesConvergeQuadratically) {
+// Both baselines converge from the rigid blade. In hover the convergence is quadratic
+// (changes at least squared, up to the integration floor). In forward flight the loads
+// jump where reversed flow begins or ends, and the linearization of Eqs. (4)-(8) does not
+// see those azimuths move with q (no saltation term), so once the jumps are resolved
+// (docs/solvers.md Eqs. P6-P7) the last iterations converge linearly: measured ratios of
+// successive changes 0.02 to 0.14 (6 modes), where the Gibbs-smoothed plain table had
+// converged quadratically to a less accurate response.
+TEST(AnalysisTest, BaselinesConverge) {
   for (const char* name : {"stiff-inplane", "soft-inplane"}) {
     Case c = Baseline(name);
     Structure s = BuildStructure(c);
-    for (double mu : {0.3, 0.5}) {
+    for (double mu : {0.0, 0.3, 0.5}) {
       AnalysisResult r = Analyze(c, s, mu);
       ASSERT_TRUE(r.ok()) << name << " mu " << mu << ": " << r.failure;
       EXPECT_LE(r.response.iterations(), 8) << name << " mu " << mu;
       const auto& h = r.response.history;
       const int k = static_cast<int>(h.size()) - 1;
       EXPECT_LT(h[k].response_change, 1e-5);
-      // the step before last was small, the last one much smaller
-      EXPECT_LT(h[k].response_change,
-                10 * h[k - 1].response_change * h[k - 1].response_change + 1e-9);
+      if (mu == 0.0) {
+        // the step before last was small, the last one much smaller
+        EXPECT_LT(h[k].response_change,
+                  10 * h[k - 1].response_change * h[k - 1].response_change + 1e-9);
+      } else {
+        EXPECT_LT(h[k].response_change, 0.2 * h[k - 1].response_change) << name << " mu " << mu;
+      }
       EXPECT_EQ(r.tip.psi_deg.size(), 73u);
       for (const auto& m : r.modes) EXPECT_FALSE(m.label.empty());
     }

@@ -106,6 +106,7 @@ TEST(PeriodicInterpolantTest, JumpTermsAreExactOnASawtooth) {
     EXPECT_NEAR(vdot(0), -2.0 / (2.0 * kPi) + 3.0 * PeriodicInterpolant::Sawtooth(psi - 4.0), 1e-13)
         << psi;
   }
+  EXPECT_NEAR(p.Mean()(0), 3.0 * kPi / 6.0, 1e-13);  // mean H = 0, mean G = pi / 6
   EXPECT_DOUBLE_EQ(PeriodicInterpolant::Sawtooth(0.0), 0.5);
   EXPECT_NEAR(PeriodicInterpolant::Sawtooth(-1e-12), -0.5, 1e-12);
   EXPECT_NEAR(PeriodicInterpolant::SawtoothIntegral(2.0 * kPi - 1e-12), 0.0, 1e-12);
