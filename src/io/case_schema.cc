@@ -405,10 +405,12 @@ std::vector<CaseKey> MakeCaseKeys() {
                "azimuths and interpolates trigonometrically; with `method = \"propagator\"`, 0 "
                "evaluates them at the propagators' Gauss points"),
       Row("solution.locate_jumps", Member([](auto& c) -> auto& { return c.solution.locate_jumps; }))
-          .Doc("locate where the model's loads jump (reversed flow begins or ends at a station) "
-               "and interpolate B, f and the response with those jumps removed "
-               "([solvers.md](solvers.md#propagator-method), Eqs. P6-P7); `false`: the plain "
-               "trigonometric interpolant, whose error then falls only like 1/N"),
+          .Doc("with `method = \"propagator\"`: locate where the model's loads jump (reversed "
+               "flow begins or ends at a station), interpolate B, f and the response with those "
+               "jumps removed and end the propagators' intervals there "
+               "([solvers.md](solvers.md#propagator-method), Eqs. P6-P7); `false`, and always "
+               "with `\"integrate\"`: the plain trigonometric interpolant, whose error then "
+               "falls only like 1/N"),
       Row("solution.method",
           EnumMember<SolutionMethod>([](auto& c) -> auto& { return c.solution.method; },
                                      {{"propagator", SolutionMethod::kPropagator},

@@ -1,8 +1,10 @@
-// The propagator method (the default) against the paper's Adams single pass on the same
-// linearization table (samples = 64, e_R = 1e-10) for both baselines, default basis: the
-// labelled exponents agree within 1e-6 per rev. The table itself differs from the
-// direct evaluation (samples = 0) by up to ~1e-5 at mu > 0 (tests/analysis/analysis_test.cc,
-// docs/solvers.md "Accuracy of the propagator method").
+// The propagator method against the paper's Adams single pass on the same linearization
+// table (samples = 64, e_R = 1e-10) for both baselines, default basis: the labelled
+// exponents agree within 1e-6 per rev. The same table means the plain one
+// (solution.locate_jumps = false): the jumps are located for the propagators only. How
+// close the tables are to the direct evaluation (samples = 0):
+// tests/analysis/direct_linearization_test.cc, docs/solvers.md "Accuracy of the
+// propagator method".
 #include <gtest/gtest.h>
 
 #include <map>
@@ -24,7 +26,7 @@ class PropagatorAccuracyTest : public ::testing::TestWithParam<Point> {};
 TEST_P(PropagatorAccuracyTest, AgreesWithTheAdamsSinglePass) {
   const std::string file =
       std::string(ROTORAERO_SOURCE_DIR) + "/cases/" + GetParam().blade + ".toml";
-  Case c = LoadCase(file, {});
+  Case c = LoadCase(file, {"solution.locate_jumps=false"});
   ASSERT_EQ(c.solution.method, SolutionMethod::kPropagator);
   const Structure s = BuildStructure(c);
   const AnalysisResult prop = Analyze(c, s, GetParam().mu);
