@@ -483,8 +483,7 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
     it.exponent_change = std::numeric_limits<double>::infinity();
     // The jumps are located for the propagators only: CVODE would step through them by
     // rejected steps (docs/solvers.md Eq. P6).
-    const bool jumps =
-        options.locate_jumps && options.method == SolutionMethod::kPropagator;
+    const bool jumps = options.locate_jumps && options.method == SolutionMethod::kPropagator;
     Linearization linear(system, current, options.samples, jumps ? stored : 0);
     // Ends the iteration; `failed`, if given, ends the solve with its reason.
     auto finish = [&](const SolverSummary* failed = nullptr, const std::string& context = "") {
