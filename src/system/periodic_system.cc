@@ -16,16 +16,21 @@ void CheckOutput(bool ok, const char* what, int n) {
                            " of the wrong size (n = " + std::to_string(n) + ")");
 }
 
+// q and q' of the system's size n, or UsageError naming the call.
+void CheckInputs(const char* call, int n, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) {
+  if (q.size() != n || qdot.size() != n)
+    throw UsageError(std::string("PeriodicSystem::") + call +
+                     ": q and q' must have the system's size " + std::to_string(n) + ", got " +
+                     std::to_string(q.size()) + " and " + std::to_string(qdot.size()));
+}
+
 }  // namespace
 
 void PeriodicSystem::Evaluate(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                               Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
                               Eigen::MatrixXd* dFdqdot) const {
   const int n = size();
-  if (q.size() != n || qdot.size() != n)
-    throw UsageError("PeriodicSystem::Evaluate: q and q' must have the system's size " +
-                     std::to_string(n) + ", got " + std::to_string(q.size()) + " and " +
-                     std::to_string(qdot.size()));
+  CheckInputs("Evaluate", n, q, qdot);
   if (dFdq || dFdqdot) {
     DoEvaluateJacobians(psi, q, qdot, F, dFdq, dFdqdot);
   } else if (F) {
@@ -39,10 +44,7 @@ void PeriodicSystem::Evaluate(double psi, const Eigen::VectorXd& q, const Eigen:
 void PeriodicSystem::Switches(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                               Eigen::VectorXd* s) const {
   const int n = size();
-  if (q.size() != n || qdot.size() != n)
-    throw UsageError("PeriodicSystem::Switches: q and q' must have the system's size " +
-                     std::to_string(n) + ", got " + std::to_string(q.size()) + " and " +
-                     std::to_string(qdot.size()));
+  CheckInputs("Switches", n, q, qdot);
   const int m = num_switches();
   if (m == 0) {
     s->resize(0);
