@@ -13,6 +13,7 @@ QuasilinearizationOptions QuasilinearizationOptionsFrom(const SolutionOptions& s
   options.tolerance = solution.ql_tolerance;
   options.max_iterations = solution.ql_max_iterations;
   options.samples = solution.samples;
+  options.jump_samples = solution.jump_samples;
   options.locate_jumps = solution.locate_jumps;
   options.method = solution.method;
   options.predictive_stop = solution.method == SolutionMethod::kPropagator;

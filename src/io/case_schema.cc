@@ -404,6 +404,14 @@ std::vector<CaseKey> MakeCaseKeys() {
                "the integrator asks (as Celi & Friedmann); N tabulates them at N equally spaced "
                "azimuths and interpolates trigonometrically; with `method = \"propagator\"`, 0 "
                "evaluates them at the propagators' Gauss points"),
+      Row("solution.jump_samples",
+          Member([](auto& c) -> auto& { return c.solution.jump_samples; }))
+          .In(OrValue(0, Closed(8, 4096)))
+          .Doc("linearization samples per period where the loads jump (reversed flow) along "
+               "the first iterate, with `locate_jumps` and `method = \"propagator\"`: the "
+               "table and the response then use max(`samples`, `jump_samples`), since the "
+               "interpolation error there falls only algebraically in N "
+               "([solvers.md](solvers.md#propagator-method)); 0: always `samples`"),
       Row("solution.locate_jumps", Member([](auto& c) -> auto& { return c.solution.locate_jumps; }))
           .Doc("with `method = \"propagator\"`: locate where the model's loads jump (reversed "
                "flow begins or ends at a station), interpolate B, f and the response with those "

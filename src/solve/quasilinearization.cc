@@ -27,12 +27,17 @@ void QuasilinearizationOptions::Validate() const {
     throw UsageError(
         fmt::format("QuasilinearizationOptions::response_samples must be in [8, 4096], got {}",
                     response_samples));
+  if (jump_samples != 0 && !(jump_samples >= 8 && jump_samples <= 4096))
+    throw UsageError(fmt::format(
+        "QuasilinearizationOptions::jump_samples must be 0 or in [8, 4096], got {}", jump_samples));
+  // With jumps the response is stored at jump_samples.
   const int stored = samples > 0 ? samples : response_samples;
-  if (intervals < 0 || (intervals > 0 && intervals % stored != 0))
+  const int jump_stored = samples > 0 && jump_samples > samples ? jump_samples : stored;
+  if (intervals < 0 || (intervals > 0 && (intervals % stored != 0 || intervals % jump_stored != 0)))
     throw UsageError(
         fmt::format("QuasilinearizationOptions::intervals must be 0 or a multiple of the "
-                    "response samples ({}), got {}",
-                    stored, intervals));
+                    "response samples ({} and {}), got {}",
+                    stored, jump_stored, intervals));
   if (!(propagator_accuracy > 0.0))
     throw UsageError(fmt::format(
         "QuasilinearizationOptions::propagator_accuracy must be > 0, got {}", propagator_accuracy));
@@ -467,7 +472,8 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
   }
   OdeOptions ode = options.ode;
   ode.record_trajectory = false;
-  const int stored = options.samples > 0 ? options.samples : options.response_samples;
+  int table_samples = options.samples;  // N, raised to jump_samples at the first iteration
+  int stored = table_samples > 0 ? table_samples : options.response_samples;
   std::vector<double> output_psi = PeriodicInterpolant::Azimuths(stored);
   FloquetOptions floquet_options;
   floquet_options.ode = ode;
@@ -484,7 +490,12 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
     // The jumps are located for the propagators only: CVODE would step through them by
     // rejected steps (docs/solvers.md Eq. P6).
     const bool jumps = options.locate_jumps && options.method == SolutionMethod::kPropagator;
-    Linearization linear(system, current, options.samples, jumps ? stored : 0);
+    if (k == 0 && jumps && table_samples > 0 && options.jump_samples > table_samples &&
+        !Linearization(system, current, 0, stored).jumps().empty()) {
+      table_samples = stored = options.jump_samples;
+      output_psi = PeriodicInterpolant::Azimuths(stored);
+    }
+    Linearization linear(system, current, table_samples, jumps ? stored : 0);
     // Ends the iteration; `failed`, if given, ends the solve with its reason.
     auto finish = [&](const SolverSummary* failed = nullptr, const std::string& context = "") {
       it.model_evaluations = linear.evaluations();

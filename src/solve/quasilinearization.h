@@ -54,13 +54,19 @@ struct QuasilinearizationOptions {
   // (spectrally accurate; N/2 - 1 harmonics), so one iteration costs N model
   // evaluations whatever the integrator does.
   int samples = 64;
+  // Samples per period where the model's loads jump along q^0 (reversed flow; located
+  // with `locate_jumps` and the propagator method): the remainder of Eq. P6 converges
+  // algebraically in N, so such a solve tabulates, and stores its response, at
+  // max(samples, jump_samples) from its first iteration on (docs/solvers.md "Accuracy of
+  // the propagator method"). 0: always `samples`.
+  int jump_samples = 128;
   // Samples of the stored response q^{k+1}(psi) (trigonometric interpolation; the
   // response at the samples comes from the integrator's dense output). With samples > 0
   // the response uses the same azimuths.
   int response_samples = 128;
   // Locate the jumps of F along q^k (the model's switching functions, e.g. reversed flow
   // at each station) and keep the accuracy there: the table interpolates with the jumps
-  // removed and the propagators end intervals at them (docs/solvers.md Eq. P6). Costs two
+  // removed and the propagators end intervals at them (docs/solvers.md Eq. P6). Costs four
   // model evaluations per jump with samples > 0. Without, the tabulation error falls
   // only like 1/N.
   bool locate_jumps = true;

@@ -1,5 +1,5 @@
-// The tabulated linearization against the paper's direct evaluation of the Jacobians.
-// About 5 s in Release and five minutes under AddressSanitizer: labelled slow, so the
+// The tabulated linearization against the paper's direct evaluation of the Jacobians, and
+// the default against its converged limit. About 10 s in Release and minutes under AddressSanitizer: labelled slow, so the
 // sanitizer phase of CI skips it (the Release suite runs it).
 // ctest-labels: slow
 #include <gtest/gtest.h>
@@ -40,6 +40,28 @@ TEST(AnalysisTest, TabulatedLinearizationMatchesDirectEvaluation) {
   }
   for (size_t i = 0; i < tab.tip.torsion_deg.size(); ++i)
     EXPECT_NEAR(tab.tip.torsion_deg[i], direct.tip.torsion_deg[i], 1e-4);
+}
+
+// Issue 11's accuracy condition for the default (12 modes, 128 samples where the loads
+// jump): every labelled exponent within 1e-6 per rev of the converged limit, N = 512 with
+// Eqs. P6-P7 and ql_tolerance 1e-8, at the stiff baseline's hardest point, mu = 0.5
+// (measured 4.0e-7 / 5.9e-7; with 64 samples 2.2e-6 / 1.0e-5, docs/solvers.md "Accuracy
+// of the propagator method").
+TEST(AnalysisTest, DefaultMeetsTheAccuracyOfIssue11) {
+  const std::string file = std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml";
+  Case c = LoadCase(file);
+  const Structure s = BuildStructure(c);
+  const AnalysisResult def = Analyze(c, s, 0.5);
+  c.solution.samples = 512;
+  c.solution.ql_tolerance = 1e-8;
+  const AnalysisResult limit = Analyze(c, s, 0.5);
+  ASSERT_TRUE(def.ok() && limit.ok()) << def.failure << limit.failure;
+  ASSERT_EQ(def.modes.size(), limit.modes.size());
+  for (size_t i = 0; i < def.modes.size(); ++i) {
+    EXPECT_EQ(def.modes[i].label, limit.modes[i].label);
+    EXPECT_NEAR(def.modes[i].zeta, limit.modes[i].zeta, 1e-6) << def.modes[i].label;
+    EXPECT_NEAR(def.modes[i].omega, limit.modes[i].omega, 1e-6) << def.modes[i].label;
+  }
 }
 
 }  // namespace

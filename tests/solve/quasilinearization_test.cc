@@ -292,7 +292,8 @@ class SwitchedDecay : public PeriodicSystemWithJacobians {
 TEST(QuasilinearizationTest, JumpsOfTheModelAreLocated) {
   const SwitchedDecay system;
   for (bool locate : {true, false}) {
-    QuasilinearizationOptions o;  // the default: propagators over a 64-sample table
+    QuasilinearizationOptions o;  // the default propagators, over a 64-sample table
+    o.jump_samples = 0;
     o.locate_jumps = locate;
     const QuasilinearizationReport r = SolvePeriodicResponse(system, o);
     ASSERT_TRUE(r.converged()) << r.FullReport();
@@ -315,6 +316,22 @@ TEST(QuasilinearizationTest, JumpsOfTheModelAreLocated) {
       EXPECT_GT(exponent_error, 1e-4);
       EXPECT_GT(q_error, 1e-4);
       EXPECT_GT(between, 1e-2);
+    }
+  }
+}
+
+// Where the model jumps along q^0, the table and the stored response use jump_samples
+// (default 128); where it does not, or the jumps are not located, `samples`.
+TEST(QuasilinearizationTest, JumpSamplesWhereTheModelJumps) {
+  const SwitchedDecay system;
+  for (bool locate : {true, false}) {
+    QuasilinearizationOptions o;
+    o.locate_jumps = locate;
+    const QuasilinearizationReport r = SolvePeriodicResponse(system, o);
+    ASSERT_TRUE(r.converged()) << r.FullReport();
+    EXPECT_EQ(r.response.samples(), locate ? 128 : 64);
+    if (locate) {
+      EXPECT_NEAR(r.floquet.exponents[0].zeta, -4.0 / 3.0, 1e-10);
     }
   }
 }
