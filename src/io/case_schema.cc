@@ -404,8 +404,7 @@ std::vector<CaseKey> MakeCaseKeys() {
                "the integrator asks (as Celi & Friedmann); N tabulates them at N equally spaced "
                "azimuths and interpolates trigonometrically; with `method = \"propagator\"`, 0 "
                "evaluates them at the propagators' Gauss points"),
-      Row("solution.jump_samples",
-          Member([](auto& c) -> auto& { return c.solution.jump_samples; }))
+      Row("solution.jump_samples", Member([](auto& c) -> auto& { return c.solution.jump_samples; }))
           .In(OrValue(0, Closed(8, 4096)))
           .Doc("linearization samples per period where the loads jump (reversed flow) along "
                "the first iterate, with `locate_jumps` and `method = \"propagator\"`: the "
