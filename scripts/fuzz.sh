@@ -11,7 +11,8 @@ cd "$(dirname "$0")/.."
 seconds="${1:-90}"
 bash scripts/install-deps.sh --fuzz
 # -O1 with line tables, as the libFuzzer documentation builds its targets: the reader is
-# cheap at -O1, and the Eigen-heavy layers the target links compile much faster.
+# cheap at -O1, and the Eigen-heavy sources the target compiles (the blade model, the
+# modes; tests/fuzz/CMakeLists.txt) compile much faster.
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
       -DROTORAERO_FUZZ=ON -DBUILD_TESTING=OFF -DROTORAERO_BUILD_BENCH=OFF \
