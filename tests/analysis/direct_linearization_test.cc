@@ -1,7 +1,7 @@
 // The tabulated linearization against the paper's direct evaluation of the Jacobians, and
 // the default against its converged limit. About 10 s in Release and minutes under
-// AddressSanitizer: labelled slow, so the sanitizer phase of CI skips it (the Release suite runs
-// it). ctest-labels: slow
+// AddressSanitizer: labelled slow, so the sanitizer phase of CI skips it.
+// ctest-labels: slow
 #include <gtest/gtest.h>
 
 #include "analysis/analysis.h"
