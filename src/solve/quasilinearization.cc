@@ -69,6 +69,14 @@ namespace {
 // Largest number of propagator intervals the step doubling tries.
 constexpr int kMaxPropagatorIntervals = 16384;
 
+// The state map of the Newton step at a jump of F at psi that moves with q (Eq. P8):
+// q(psi+) = q(psi-) + rate * gradient . (q(psi-) - about), about = q^k(psi); none if
+// `gradient` is empty.
+struct Saltation {
+  double psi = 0.0;
+  Eigen::VectorXd rate, gradient, about;
+};
+
 // The linear system of iteration k, Eq. (6): q' = B^k(psi) q + f^k(psi), built from F
 // and its Jacobians about q^k(psi), q^k'(psi) (zero if `about` is empty); with
 // `samples` > 0 tabulated at equally spaced azimuths and interpolated.
@@ -96,6 +104,7 @@ class Linearization {
       // evaluations on either side (one-sided differences over kSlopeStep; Eq. P6).
       const auto c_count = static_cast<Eigen::Index>(jumps_.size());
       Eigen::MatrixXd jumps(n_ * n_ + n_, c_count), slope_jumps(n_ * n_ + n_, c_count);
+      Eigen::MatrixXd before(n_ * n_ + n_, c_count);  // [vec(B); f] at psi_c-
       Eigen::VectorXd near(n_ * n_ + n_), far(n_ * n_ + n_);
       auto entries_at = [&](double at, Eigen::VectorXd* e) {
         Direct(at, &B, &f);
@@ -125,6 +134,7 @@ class Linearization {
           entries_at(from, &near);
           entries_at(from + side * step, &far);
           jumps.col(c) += side * near;
+          if (side < 0) before.col(c) = near;
           slope_jumps.col(c) += (far - near) / step;
           // A jump that is not one on the scale of the samples (a load that turns sharply
           // but continuously within the step, as the table model's angle of attack through
@@ -143,20 +153,25 @@ class Linearization {
       }
       // Only the resolved jumps are kept (Eq. P6).
       std::vector<double> kept;
+      std::vector<int> kept_switches;
       std::vector<Eigen::Index> columns;
       for (Eigen::Index c = 0; c < c_count; ++c)
         if (resolved[c]) {
           kept.push_back(jumps_[c]);
+          kept_switches.push_back(switch_of_[c]);
           columns.push_back(c);
         }
       if (static_cast<Eigen::Index>(kept.size()) != c_count) {
         jumps_ = std::move(kept);
+        switch_of_ = std::move(kept_switches);
         jumps = jumps(Eigen::all, columns).eval();
         slope_jumps = slope_jumps(Eigen::all, columns).eval();
+        before = before(Eigen::all, columns).eval();
       }
       table_ = PeriodicInterpolant(table, jumps_, jumps, slope_jumps);
       jump_values_ = jumps;
       slope_values_ = slope_jumps;
+      before_values_ = std::move(before);
     }
   }
 
@@ -166,21 +181,90 @@ class Linearization {
   // The solution q of q' = B q + f from its equally spaced samples, interpolated with the
   // jumps of its rate where B and f jump, [q'] = [B] q(psi_c) + [f] (Eq. P7); q(psi_c)
   // from the interpolant, refined once. Without tabulated jumps: the plain interpolant.
-  PeriodicInterpolant Response(const Eigen::MatrixXd& samples) const {
+  // `kinks`: where the response's rate jumps (default: at the jumps of the table; the
+  // moved jumps of Eq. P8).
+  PeriodicInterpolant Response(const Eigen::MatrixXd& samples,
+                               const std::vector<double>* kinks = nullptr) const {
     PeriodicInterpolant q(samples);
     const auto c_count = static_cast<Eigen::Index>(jumps_.size());
     if (c_count == 0 || jump_values_.cols() != c_count) return q;
+    const std::vector<double>& at_psi = kinks ? *kinks : jumps_;
+    ROTORAERO_ASSERT(static_cast<Eigen::Index>(at_psi.size()) == c_count);
     Eigen::MatrixXd rate_jumps(n_, c_count);
     Eigen::VectorXd at;
     for (int pass = 0; pass < 2; ++pass) {
       for (Eigen::Index c = 0; c < c_count; ++c) {
-        q.Evaluate(jumps_[c], &at, nullptr);
+        q.Evaluate(at_psi[c], &at, nullptr);
         const Eigen::Map<const Eigen::MatrixXd> dB(jump_values_.col(c).data(), n_, n_);
         rate_jumps.col(c) = dB * at + jump_values_.col(c).tail(n_);
       }
-      q = PeriodicInterpolant(samples, jumps_, Eigen::MatrixXd::Zero(n_, c_count), rate_jumps);
+      q = PeriodicInterpolant(samples, at_psi, Eigen::MatrixXd::Zero(n_, c_count), rate_jumps);
     }
     return q;
+  }
+
+  // The state maps of Eq. (P8) at the tabulated jumps, where F's jump moves with q: the
+  // rate jump r = [B] q^k + [f] and g = (ds/dq + B^T ds/dq') / (ds/dpsi) of the switching
+  // function, ds/dpsi along the flow before the jump, by differences; one per jump,
+  // empty (no map) at a grazing crossing (ds/dpsi ~ 0).
+  std::vector<Saltation> Saltations() {
+    std::vector<Saltation> out;
+    const auto c_count = static_cast<Eigen::Index>(jumps_.size());
+    if (c_count == 0 || jump_values_.cols() != c_count) return out;
+    Eigen::VectorXd q(n_), qd(n_), s0, s1;
+    for (Eigen::Index c = 0; c < c_count; ++c) {
+      const double psi = jumps_[c];
+      const int i = switch_of_[c];
+      if (!about_.empty()) {
+        about_.Evaluate(psi, &q, &qd);
+      } else {
+        q.setZero();
+        qd.setZero();
+      }
+      system_.Switches(psi, q, qd, &s0);
+      const double scale = std::max(1.0, std::abs(s0(i)));
+      out.emplace_back().psi = psi;
+      Eigen::VectorXd ds_dq(n_), ds_dqd = Eigen::VectorXd::Zero(n_);
+      for (int j = 0; j < n_; ++j) {
+        const double eq = kGradientStep * std::max(1.0, std::abs(q(j)));
+        q(j) += eq;
+        system_.Switches(psi, q, qd, &s1);
+        q(j) -= eq;
+        ds_dq(j) = (s1(i) - s0(i)) / eq;
+      }
+      // ds/dq' one by one only if a step in all of q' at once moves s (the blade's u_T
+      // does not depend on q').
+      const Eigen::VectorXd probe =
+          kGradientStep *
+          (Eigen::VectorXd::LinSpaced(n_, 1.0, 2.0).array() * qd.cwiseAbs().cwiseMax(1.0).array())
+              .matrix();
+      system_.Switches(psi, q, qd + probe, &s1);
+      const bool on_rates = s1(i) != s0(i);
+      for (int j = 0; j < n_ && on_rates; ++j) {
+        const double ed = kGradientStep * std::max(1.0, std::abs(qd(j)));
+        qd(j) += ed;
+        system_.Switches(psi, q, qd, &s1);
+        qd(j) -= ed;
+        ds_dqd(j) = (s1(i) - s0(i)) / ed;
+      }
+      // ds/dpsi along the incoming flow q' = B- q + f- (the crossing's time is that of
+      // the side the trajectory comes from).
+      system_.Switches(psi + kRateStep, q, qd, &s1);
+      const double s_ahead = s1(i);
+      system_.Switches(psi - kRateStep, q, qd, &s1);
+      const Eigen::Map<const Eigen::MatrixXd> B(before_values_.col(c).data(), n_, n_);
+      const double sdot =
+          (s_ahead - s1(i)) / (2.0 * kRateStep) + ds_dq.dot(B * q + before_values_.col(c).tail(n_));
+      if (!std::isfinite(sdot) || std::abs(sdot) < kGrazing * scale) continue;
+      const Eigen::Map<const Eigen::MatrixXd> dB(jump_values_.col(c).data(), n_, n_);
+      Eigen::VectorXd rate = dB * q + jump_values_.col(c).tail(n_);
+      Eigen::VectorXd gradient = (ds_dq + B.transpose() * ds_dqd) / sdot;
+      if (!rate.allFinite() || !gradient.allFinite()) continue;
+      out.back().about = q;
+      out.back().rate = std::move(rate);
+      out.back().gradient = std::move(gradient);
+    }
+    return out;
   }
 
   void Evaluate(double psi, Eigen::MatrixXd* B, Eigen::VectorXd* f) {
@@ -256,6 +340,7 @@ class Linearization {
       s.col(j) = si;
     }
     const auto negative = [](double v) { return v < 0.0; };
+    std::vector<std::pair<double, int>> located;  // (psi_c, switching function)
     for (Eigen::Index i = 0; i < s.rows(); ++i)
       for (int j = 0; j < search; ++j) {
         const int next = (j + 1) % search;
@@ -279,19 +364,29 @@ class Linearization {
             side = -1;
           }
         }
-        jumps_.push_back(0.5 * (a + b));
+        located.emplace_back(0.5 * (a + b), static_cast<int>(i));
       }
-    std::sort(jumps_.begin(), jumps_.end());
+    std::sort(located.begin(), located.end());
+    for (const auto& [psi_c, i] : located) {
+      jumps_.push_back(psi_c);
+      switch_of_.push_back(i);
+    }
     // Two jumps closer than kMinJumpGap (a station dipping into reversed flow for an
     // instant) are left out: a pulse that short changes no integral that matters, and
     // their one-sided evaluations would straddle each other.
     const std::size_t m = jumps_.size();
     std::vector<double> kept;
+    std::vector<int> kept_switches;
     for (std::size_t c = 0; c < m && m >= 2; ++c) {
-      if (Gap(jumps_, c, 1) >= kMinJumpGap && Gap(jumps_, c, -1) >= kMinJumpGap)
+      if (Gap(jumps_, c, 1) >= kMinJumpGap && Gap(jumps_, c, -1) >= kMinJumpGap) {
         kept.push_back(jumps_[c]);
+        kept_switches.push_back(switch_of_[c]);
+      }
     }
-    if (m >= 2) jumps_ = std::move(kept);
+    if (m >= 2) {
+      jumps_ = std::move(kept);
+      switch_of_ = std::move(kept_switches);
+    }
   }
 
   // The distance from jump c to the next one on `side` (+1 after, -1 before), cyclic.
@@ -312,18 +407,23 @@ class Linearization {
   // kSlopeStep further; the jump is located to kJumpTolerance.
   static constexpr double kJumpSide = 1e-8, kSlopeStep = 1e-5, kJumpTolerance = 1e-12,
                           kMinJumpGap = 1e-6, kKinkMatch = 1e-3, kMaxSlopeRatio = 100.0;
+  // Eq. (P8): the steps of the differences for ds/dpsi and ds/dq, ds/dq', and the
+  // smallest |ds/dpsi| (relative) of a crossing that gets a state map.
+  static constexpr double kRateStep = 1e-6, kGradientStep = 1e-7, kGrazing = 1e-6;
 
   const PeriodicSystem& system_;
   const PeriodicInterpolant& about_;
   int n_;
   std::vector<double> jumps_;
+  std::vector<int> switch_of_;  // the switching function that changes sign at each jump
   long evaluations_ = 0;
   Eigen::VectorXd q_, qdot_, F_, rhs_;
   Eigen::MatrixXd dFdq_, dFdqdot_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   PeriodicInterpolant table_;
-  Eigen::MatrixXd jump_values_;   // the jumps of [vec(B); f] at jumps_ (samples > 0)
-  Eigen::MatrixXd slope_values_;  // and of their psi-derivatives
+  Eigen::MatrixXd jump_values_;    // the jumps of [vec(B); f] at jumps_ (samples > 0)
+  Eigen::MatrixXd slope_values_;   // and of their psi-derivatives
+  Eigen::MatrixXd before_values_;  // [vec(B); f] just before each jump
   Eigen::VectorXd entries_;
   Eigen::MatrixXd B_;  // work of EvaluateMany with samples = 0
   Eigen::VectorXd f_;
@@ -404,15 +504,20 @@ struct PropagatorSolution {
   SolverSummary status;  // converged: q computed
   FloquetResult floquet;
   std::vector<Eigen::VectorXd> q;  // q(2 pi k / K), k = 0..K
+  std::vector<double> kinks;       // where each saltation's jump has moved q's kink (Eq. P8)
 };
 
 // On K equal intervals, each split at the azimuths `breaks`; q is returned at the K + 1
 // equal ends.
+// The largest move of a kink by Eq. (P8) taken as it is (rad); a larger one stays put.
+constexpr double kMaxKinkMove = 0.05;
+
 PropagatorSolution SolveByPropagators(const LinearSamples& Bf, int n, int intervals,
-                                      const std::vector<double>& breaks, double accuracy) {
+                                      const std::vector<double>& breaks, double accuracy,
+                                      const std::vector<Saltation>& saltations) {
   PropagatorSolution out;
   const std::vector<double> ends = IntervalEnds(intervals, breaks);
-  const Propagators p = ComputePropagators(Bf, n, ends, true);
+  Propagators p = ComputePropagators(Bf, n, ends, true);
   out.floquet.rhs_evaluations = 2L * p.intervals();
   out.floquet.steps = p.intervals();
   out.floquet.transition = p.Monodromy();
@@ -431,15 +536,45 @@ PropagatorSolution SolveByPropagators(const LinearSamples& Bf, int n, int interv
     return out;
   }
   out.floquet.SetConverged("");
+  // The exponents are those of B^k; the response's Newton step also moves F's jumps with
+  // q (Eq. P8): each state map follows the interval that ends at its jump.
+  std::vector<std::size_t> mapped;  // the end of each saltation
+  for (const Saltation& m : saltations) {
+    if (m.gradient.size() == 0) {
+      mapped.push_back(0);
+      continue;
+    }
+    const double at = m.psi - 2.0 * kPi * std::floor(m.psi / (2.0 * kPi));
+    auto it = std::lower_bound(ends.begin(), ends.end(), at);
+    std::size_t e = static_cast<std::size_t>(it - ends.begin());
+    if (e > 0 && (e == ends.size() || at - ends[e - 1] < ends[e] - at)) --e;
+    if (e == 0) e = ends.size() - 1;  // psi = 0 is the end of the period
+    const Eigen::MatrixXd S = Eigen::MatrixXd::Identity(n, n) + m.rate * m.gradient.transpose();
+    p.E[e - 1] = (S * p.E[e - 1]).eval();
+    p.g[e - 1] = S * p.g[e - 1] - m.rate * m.gradient.dot(m.about);
+    mapped.push_back(e);
+  }
   // qbar(2 pi) from qbar(0) = 0 (Eq. P4), then Eq. (16).
   const Eigen::VectorXd qbar = p.March(Eigen::VectorXd::Zero(n)).back();
   if (auto singular = SingularityOfEq16(out.floquet, accuracy, "propagator accuracy")) {
     out.status = *singular;
     return out;
   }
-  const Eigen::MatrixXd I_minus_phi = Eigen::MatrixXd::Identity(n, n) - out.floquet.transition;
+  const Eigen::MatrixXd I_minus_phi =
+      Eigen::MatrixXd::Identity(n, n) -
+      (saltations.empty() ? out.floquet.transition : p.Monodromy());  // cheap to redo
   const std::vector<Eigen::VectorXd> q =
       p.March(Eigen::PartialPivLU<Eigen::MatrixXd>(I_minus_phi).solve(qbar));
+  // q's kink moves by -gradient . (q(psi-) - about), from q(psi+) (Eq. P8).
+  for (std::size_t c = 0; c < saltations.size(); ++c) {
+    const Saltation& m = saltations[c];
+    if (m.gradient.size() == 0) {
+      out.kinks.push_back(m.psi);
+      continue;
+    }
+    const double a = m.gradient.dot(q[mapped[c]] - m.about) / (1.0 + m.gradient.dot(m.rate));
+    out.kinks.push_back(std::isfinite(a) && std::abs(a) < kMaxKinkMove ? m.psi - a : m.psi);
+  }
   // The equal ends among `ends` (IntervalEnds keeps their values exactly).
   out.q.reserve(intervals + 1);
   std::size_t i = 0;
@@ -507,13 +642,16 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
 
     FloquetResult floquet;
     Eigen::MatrixXd samples(n, stored);
+    std::vector<double> kinks;  // Eq. (P8): where the response's kinks moved
     if (options.method == SolutionMethod::kPropagator) {
       const LinearSamples Bf = [&](const std::vector<double>& psi, Eigen::MatrixXd* entries) {
         linear.EvaluateMany(psi, entries);
       };
+      const std::vector<Saltation> saltations =
+          options.move_jumps ? linear.Saltations() : std::vector<Saltation>{};
       auto solve = [&](int K) {
         PropagatorSolution s =
-            SolveByPropagators(Bf, n, K, linear.jumps(), options.propagator_accuracy);
+            SolveByPropagators(Bf, n, K, linear.jumps(), options.propagator_accuracy, saltations);
         it.steps += s.floquet.steps;
         it.function_evaluations += s.floquet.rhs_evaluations;
         return s;
@@ -549,6 +687,7 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
       it.exponents = floquet.exponents;
       const int every = intervals / stored;
       for (int j = 0; j < stored; ++j) samples.col(j) = solution.q[j * every];
+      kinks = std::move(solution.kinks);
     } else {
       // Phi^k(2 pi) of Eq. (9), Eqs. (10)-(14).
       Eigen::VectorXd f_unused;
@@ -602,7 +741,8 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
 
       for (int j = 0; j < stored; ++j) samples.col(j) = next.x[j];
     }
-    PeriodicInterpolant response = linear.Response(samples);
+    PeriodicInterpolant response = linear.Response(
+        samples, kinks.size() == linear.jumps().size() && !kinks.empty() ? &kinks : nullptr);
     it.response_change = RelativeChange(response, current, options.ode.tolerance);
     if (!report.history.empty()) {
       it.exponent_change = ExponentChange(floquet.exponents, report.history.back().exponents);

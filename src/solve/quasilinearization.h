@@ -70,6 +70,10 @@ struct QuasilinearizationOptions {
   // model evaluations per jump with samples > 0. Without, the tabulation error falls
   // only like 1/N.
   bool locate_jumps = true;
+  // With the located jumps and the propagator method: the response's Newton step moves
+  // each jump with q by the state map of its crossing (docs/solvers.md Eq. P8), which makes
+  // the convergence quadratic where the jumps move. The exponents stay those of B^k.
+  bool move_jumps = true;
   // kIntegrate: Phi^k by `floquet` and the responses by `ode` (Celi & Friedmann).
   // kPropagator: Magnus propagators over B^k, f^k (solve/propagator.h, docs/solvers.md
   // "Propagator method"), B^k and f^k from the table (samples > 0) or from the model at

@@ -45,7 +45,7 @@ TEST(AnalysisTest, TabulatedLinearizationMatchesDirectEvaluation) {
 // Issue 11's accuracy condition for the default (12 modes, 128 samples where the loads
 // jump): every labelled exponent within 1e-6 per rev of the converged limit, N = 512 with
 // Eqs. P6-P7 and ql_tolerance 1e-8, at the stiff baseline's hardest point, mu = 0.5
-// (measured 4.0e-7 / 5.9e-7; with 64 samples 2.2e-6 / 1.0e-5, docs/solvers.md "Accuracy
+// (measured 3.2e-7 / 8.4e-7; with 64 samples 2.2e-6 / 1.0e-5, docs/solvers.md "Accuracy
 // of the propagator method").
 TEST(AnalysisTest, DefaultMeetsTheAccuracyOfIssue11) {
   const std::string file = std::string(ROTORAERO_SOURCE_DIR) + "/cases/stiff-inplane.toml";

@@ -320,6 +320,54 @@ TEST(QuasilinearizationTest, JumpsOfTheModelAreLocated) {
   }
 }
 
+// q' = -q + cos psi + chi / 2, chi = 1 where the switching function s = q - 1/5 is
+// positive: f jumps where q crosses 1/5, so the jumps move with q.
+class StateSwitchedDecay : public PeriodicSystemWithJacobians {
+ public:
+  int size() const override { return 1; }
+  int num_switches() const override { return 1; }
+
+ protected:
+  void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd&,
+                           Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
+                           Eigen::MatrixXd* dFdqdot) const override {
+    const double chi = q(0) - 0.2 < 0.0 ? 0.0 : 1.0;
+    if (F) *F = Eigen::VectorXd::Constant(1, -q(0) + std::cos(psi) + 0.5 * chi);
+    if (dFdq) *dFdq = Eigen::MatrixXd::Constant(1, 1, -1.0);
+    if (dFdqdot) *dFdqdot = Eigen::MatrixXd::Zero(1, 1);
+  }
+  void DoSwitches(double, const Eigen::VectorXd& q, const Eigen::VectorXd&,
+                  Eigen::VectorXd* s) const override {
+    *s = Eigen::VectorXd::Constant(1, q(0) - 0.2);
+  }
+};
+
+// Eq. (P8): without the state maps of the moving jumps the iteration converges linearly
+// (measured ratio 0.44 at N = 64 to 512; a fine-grid re-derivation in numpy gives 0.43),
+// with them quadratically: to 1e-10 in 7 iterations instead of 29. The two responses
+// differ by the error of the maps' reference q^k(psi_c), which is the interpolant's.
+TEST(QuasilinearizationTest, MovingJumpsConvergeQuadratically) {
+  const StateSwitchedDecay system;
+  QuasilinearizationReport r[2];
+  for (int move = 0; move < 2; ++move) {
+    QuasilinearizationOptions o;
+    o.tolerance = 1e-10;
+    o.max_iterations = 40;
+    o.predictive_stop = false;
+    o.jump_samples = 0;
+    o.move_jumps = move == 1;
+    r[move] = SolvePeriodicResponse(system, o);
+    ASSERT_TRUE(r[move].converged()) << r[move].FullReport();
+    EXPECT_NEAR(r[move].floquet.exponents[0].zeta, -1.0, 1e-12);
+  }
+  EXPECT_GT(r[0].history.size(), 20u);
+  EXPECT_LE(r[1].history.size(), 8u);
+  double diff = 0.0;
+  for (double psi = 0.0; psi < 2.0 * kPi; psi += 0.01)
+    diff = std::max(diff, std::abs(r[1].q(psi)(0) - r[0].q(psi)(0)));
+  EXPECT_LT(diff, 1e-4);  // measured 5.5e-5, below the interpolant's own error (Eq. P7)
+}
+
 // Where the model jumps along q^0, the table and the stored response use jump_samples
 // (default 128); where it does not, or the jumps are not located, `samples`.
 TEST(QuasilinearizationTest, JumpSamplesWhereTheModelJumps) {
