@@ -195,8 +195,7 @@ class Linearization {
     for (int pass = 0; pass < 2; ++pass) {
       for (Eigen::Index c = 0; c < c_count; ++c) {
         q.Evaluate(at_psi[c], &at, nullptr);
-        const Eigen::Map<const Eigen::MatrixXd> dB(jump_values_.col(c).data(), n_, n_);
-        rate_jumps.col(c) = dB * at + jump_values_.col(c).tail(n_);
+        rate_jumps.col(c) = RateJump(c, at);
       }
       q = PeriodicInterpolant(samples, at_psi, Eigen::MatrixXd::Zero(n_, c_count), rate_jumps);
     }
@@ -256,8 +255,7 @@ class Linearization {
       const double sdot =
           (s_ahead - s1(i)) / (2.0 * kRateStep) + ds_dq.dot(B * q + before_values_.col(c).tail(n_));
       if (!std::isfinite(sdot) || std::abs(sdot) < kGrazing * scale) continue;
-      const Eigen::Map<const Eigen::MatrixXd> dB(jump_values_.col(c).data(), n_, n_);
-      Eigen::VectorXd rate = dB * q + jump_values_.col(c).tail(n_);
+      Eigen::VectorXd rate = RateJump(c, q);
       Eigen::VectorXd gradient = (ds_dq + B.transpose() * ds_dqd) / sdot;
       if (!rate.allFinite() || !gradient.allFinite()) continue;
       out.back().about = q;
@@ -389,6 +387,12 @@ class Linearization {
     }
   }
 
+  // The jump of the rate q' = B q + f at the tabulated jump c, [B] q + [f] (Eq. P7).
+  Eigen::VectorXd RateJump(Eigen::Index c, const Eigen::VectorXd& q) const {
+    const Eigen::Map<const Eigen::MatrixXd> dB(jump_values_.col(c).data(), n_, n_);
+    return dB * q + jump_values_.col(c).tail(n_);
+  }
+
   // The distance from jump c to the next one on `side` (+1 after, -1 before), cyclic.
   static double Gap(const std::vector<double>& psi, std::size_t c, int side) {
     const std::size_t m = psi.size();
@@ -507,11 +511,11 @@ struct PropagatorSolution {
   std::vector<double> kinks;       // where each saltation's jump has moved q's kink (Eq. P8)
 };
 
-// On K equal intervals, each split at the azimuths `breaks`; q is returned at the K + 1
-// equal ends.
 // The largest move of a kink by Eq. (P8) taken as it is (rad); a larger one stays put.
 constexpr double kMaxKinkMove = 0.05;
 
+// On K equal intervals, each split at the azimuths `breaks`, with the state maps
+// `saltations` (Eq. P8) in the response's march; q is returned at the K + 1 equal ends.
 PropagatorSolution SolveByPropagators(const LinearSamples& Bf, int n, int intervals,
                                       const std::vector<double>& breaks, double accuracy,
                                       const std::vector<Saltation>& saltations) {
@@ -741,8 +745,7 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
 
       for (int j = 0; j < stored; ++j) samples.col(j) = next.x[j];
     }
-    PeriodicInterpolant response = linear.Response(
-        samples, kinks.size() == linear.jumps().size() && !kinks.empty() ? &kinks : nullptr);
+    PeriodicInterpolant response = linear.Response(samples, kinks.empty() ? nullptr : &kinks);
     it.response_change = RelativeChange(response, current, options.ode.tolerance);
     if (!report.history.empty()) {
       it.exponent_change = ExponentChange(floquet.exponents, report.history.back().exponents);
