@@ -170,6 +170,7 @@ QuasilinearizationOptions CoupledResponseOptions(const SolutionOptions& s) {
   QuasilinearizationOptions o = QuasilinearizationOptionsFrom(s);
   o.tolerance = std::min(o.tolerance, kCoupledResponseTolerance);
   o.response_only = true;
+  o.unresolved_jumps_fail = true;
   return o;
 }
 

@@ -84,13 +84,15 @@ class Linearization {
  public:
   // `search`: the equally spaced azimuths between which the switching functions' sign
   // changes are looked for (0: the model's jumps are not located).
+  // `max_jumps` > 0: more sign changes than that leave the linearization unresolved
+  // (nothing tabulated, unresolved() true).
   Linearization(const PeriodicSystem& system, const PeriodicInterpolant& about, int samples,
-                int search)
+                int search, int max_jumps = 0)
       : system_(system), about_(about), n_(system.size()) {
     q_.setZero(n_);
     qdot_.setZero(n_);
-    if (search > 0 && system.num_switches() > 0) LocateJumps(search);
-    if (samples > 0) {
+    if (search > 0 && system.num_switches() > 0) LocateJumps(search, max_jumps);
+    if (samples > 0 && !unresolved_) {
       Eigen::MatrixXd table(n_ * n_ + n_, samples);
       Eigen::MatrixXd B(n_, n_);
       Eigen::VectorXd f(n_);
@@ -177,6 +179,9 @@ class Linearization {
 
   // Where F may jump along q^k: the sign changes of the model's switching functions.
   const std::vector<double>& jumps() const { return jumps_; }
+  // More sign changes than `max_jumps`: nothing located or tabulated.
+  bool unresolved() const { return unresolved_; }
+  long sign_changes() const { return sign_changes_; }
 
   // The solution q of q' = B q + f from its equally spaced samples, interpolated with the
   // jumps of its rate where B and f jump, [q'] = [B] q(psi_c) + [f] (Eq. P7); q(psi_c)
@@ -329,7 +334,7 @@ class Linearization {
   // as the models branch), between `search` equally spaced azimuths, each to kJumpTolerance
   // by the Illinois variant of regula falsi. Two sign changes of one function between
   // neighbouring azimuths are not seen (a station touching u_T = 0).
-  void LocateJumps(int search) {
+  void LocateJumps(int search, int max_jumps) {
     const auto psi = PeriodicInterpolant::Azimuths(search);
     Eigen::MatrixXd s(system_.num_switches(), search);
     Eigen::VectorXd si;
@@ -338,6 +343,15 @@ class Linearization {
       s.col(j) = si;
     }
     const auto negative = [](double v) { return v < 0.0; };
+    if (max_jumps > 0) {
+      for (Eigen::Index i = 0; i < s.rows(); ++i)
+        for (int j = 0; j < search; ++j)
+          sign_changes_ += negative(s(i, j)) != negative(s(i, (j + 1) % search));
+      if (sign_changes_ > max_jumps) {
+        unresolved_ = true;
+        return;
+      }
+    }
     std::vector<std::pair<double, int>> located;  // (psi_c, switching function)
     for (Eigen::Index i = 0; i < s.rows(); ++i)
       for (int j = 0; j < search; ++j) {
@@ -420,6 +434,8 @@ class Linearization {
   int n_;
   std::vector<double> jumps_;
   std::vector<int> switch_of_;  // the switching function that changes sign at each jump
+  bool unresolved_ = false;
+  long sign_changes_ = 0;  // counted with max_jumps > 0
   long evaluations_ = 0;
   Eigen::VectorXd q_, qdot_, F_, rhs_;
   Eigen::MatrixXd dFdq_, dFdqdot_;
@@ -634,7 +650,8 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
       table_samples = stored = options.jump_samples;
       output_psi = PeriodicInterpolant::Azimuths(stored);
     }
-    Linearization linear(system, current, table_samples, jumps ? stored : 0);
+    Linearization linear(system, current, table_samples, jumps ? stored : 0,
+                         options.unresolved_jumps_fail && table_samples > 0 ? stored : 0);
     // Ends the iteration; `failed`, if given, ends the solve with its reason.
     auto finish = [&](const SolverSummary* failed = nullptr, const std::string& context = "") {
       it.model_evaluations = linear.evaluations();
@@ -643,6 +660,16 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
       if (t_observer) t_observer(report.history.back());
       if (failed) report.SetFrom(*failed, fmt::format("iteration {}: {}", k, context));
     };
+    if (linear.unresolved()) {
+      SolverSummary diverged;
+      diverged.SetFailed(
+          TerminationReason::kNonFinite,
+          fmt::format("the switching functions change sign {} times along q^k, more than the "
+                      "{} table samples: the iteration diverges",
+                      linear.sign_changes(), stored));
+      finish(&diverged);
+      return report;
+    }
 
     FloquetResult floquet;
     Eigen::MatrixXd samples(n, stored);

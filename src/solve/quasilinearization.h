@@ -48,6 +48,12 @@ struct QuasilinearizationOptions {
   // not its stability (analysis/trim.h). The exponents reported are then those of the
   // last linearization, not converged.
   bool response_only = false;
+  // With located jumps and samples > 0: an iteration whose q^k makes the switching
+  // functions change sign more often than the table has samples fails at once (the
+  // table cannot resolve such jumps; q^k is diverging), instead of locating and
+  // tabulating them all. For the evaluations of a response trim, where a failed
+  // evaluation halves the trim's step (analysis/trim.h).
+  bool unresolved_jumps_fail = false;
   // Linearization samples per period. 0: the model and its Jacobians are evaluated at
   // every azimuth the integrator asks for, as Celi & Friedmann do. N >= 8: B^k and f^k
   // are evaluated at N equally spaced azimuths and interpolated trigonometrically

@@ -49,6 +49,19 @@ struct PaperSummary {
   std::vector<Verdict> verdicts;
 };
 
+// One point of one run of RunPaper's pool: its run and point indices, what its cost
+// depends on, and the key of its case (blade and overrides: equal keys, equal results).
+struct PaperJob {
+  int run = 0, point = 0;
+  double mu = 0.0;
+  bool coupled_trim = false, converged_basis = false;
+  std::string key;
+};
+
+// The order RunPaper starts its jobs in: the costliest first (coupled trims, then the
+// converged basis, higher mu first), ties in the given order.
+std::vector<int> PaperJobOrder(const std::vector<PaperJob>& jobs);
+
 // Number of analyses RunPaper will run for `items` (for a progress total).
 int PaperAnalysisCount(const std::vector<std::string>& items);
 

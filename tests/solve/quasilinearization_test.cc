@@ -384,5 +384,54 @@ TEST(QuasilinearizationTest, JumpSamplesWhereTheModelJumps) {
   }
 }
 
+// q' = -q + chi, chi = 1 where sin(10 psi + 0.1) < 0; four switching functions
+// sin(10 psi + 0.1 + 0.7 i), 80 sign changes per rev in all, more than a 64-sample table.
+class ManySwitches : public PeriodicSystemWithJacobians {
+ public:
+  int size() const override { return 1; }
+  int num_switches() const override { return 4; }
+
+ protected:
+  void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd&,
+                           Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
+                           Eigen::MatrixXd* dFdqdot) const override {
+    const double chi = std::sin(10.0 * psi + 0.1) < 0.0 ? 1.0 : 0.0;
+    if (F) *F = Eigen::VectorXd::Constant(1, -q(0) + chi);
+    if (dFdq) *dFdq = Eigen::MatrixXd::Constant(1, 1, -1.0);
+    if (dFdqdot) *dFdqdot = Eigen::MatrixXd::Zero(1, 1);
+  }
+  void DoSwitches(double psi, const Eigen::VectorXd&, const Eigen::VectorXd&,
+                  Eigen::VectorXd* s) const override {
+    s->resize(4);
+    for (int i = 0; i < 4; ++i) (*s)(i) = std::sin(10.0 * psi + 0.1 + 0.7 * i);
+  }
+};
+
+// unresolved_jumps_fail (the response trims' evaluations): more sign changes than table
+// samples fail the iteration at once, before any jump is located or tabulated; with
+// fewer, the solve is the same to the bit.
+TEST(QuasilinearizationTest, UnresolvedJumpsFailAtOnce) {
+  QuasilinearizationOptions o;
+  o.jump_samples = 0;  // a 64-sample table
+  const QuasilinearizationReport plain = SolvePeriodicResponse(ManySwitches(), o);
+  EXPECT_TRUE(plain.converged()) << plain.FullReport();
+  o.unresolved_jumps_fail = true;
+  const QuasilinearizationReport cut = SolvePeriodicResponse(ManySwitches(), o);
+  EXPECT_EQ(cut.termination, Termination::kFailed);
+  ASSERT_EQ(cut.history.size(), 1u);
+  EXPECT_EQ(cut.history[0].model_evaluations, 0);
+  EXPECT_NE(cut.message.find("change sign 80 times"), std::string::npos) << cut.message;
+
+  QuasilinearizationOptions d;
+  const QuasilinearizationReport a = SolvePeriodicResponse(SwitchedDecay(), d);
+  d.unresolved_jumps_fail = true;
+  const QuasilinearizationReport b = SolvePeriodicResponse(SwitchedDecay(), d);
+  ASSERT_TRUE(a.converged() && b.converged());
+  ASSERT_EQ(a.history.size(), b.history.size());
+  EXPECT_EQ(a.floquet.exponents[0].zeta, b.floquet.exponents[0].zeta);
+  for (int i = 0; i < a.response.samples(); ++i)
+    EXPECT_EQ(a.response.Sample(i), b.response.Sample(i));
+}
+
 }  // namespace
 }  // namespace rotoraero

@@ -11,7 +11,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "analysis/analysis.h"
 #include "core/error.h"
+#include "fem/structure.h"
+#include "study/paper_runs.h"
 #include "support/test_support.h"
 
 namespace rotoraero {
@@ -189,6 +192,39 @@ TEST(PaperTest, Table1AndFigure1Report) {
   for (const char* m : {"lag2,", "flap1,", "flap2,", "torsion1,", "torsion2,"})
     EXPECT_THAT(csv, HasSubstr(std::string("\n") + m)) << m;
   EXPECT_TRUE(std::filesystem::exists(dir / "fig01.csv"));
+}
+
+// The pool of RunPaper starts the costliest points first: coupled trims, then the
+// converged basis, higher mu first; equal costs in the given order.
+TEST(PaperTest, JobsStartCostliestFirst) {
+  auto job = [](double mu, bool coupled, bool converged) {
+    PaperJob j;
+    j.mu = mu;
+    j.coupled_trim = coupled;
+    j.converged_basis = converged;
+    return j;
+  };
+  const std::vector<PaperJob> jobs = {job(0.5, false, false), job(0.1, true, false),
+                                      job(0.5, false, true), job(0.5, false, false),
+                                      job(0.4, true, false)};
+  EXPECT_EQ(PaperJobOrder(jobs), (std::vector<int>{4, 1, 2, 0, 3}));
+}
+
+// RunPaper analyses a case that two runs share (same blade and overrides, e.g. Fig. 1's
+// coupled validation point and the stiff baseline family at mu = 0.4) once and copies
+// the result: a recompute gives the same numbers to the bit.
+TEST(PaperTest, ASharedCaseRecomputedGivesTheSameResult) {
+  const Case c = paper::Baseline(paper::BladeKind::kStiff,
+                                 {paper::kPaperMethod, paper::kPaperBasis, "flight.mu=0.4"});
+  const Structure s = BuildStructure(c);
+  const AnalysisResult a = Analyze(c, s, 0.4), b = Analyze(c, s, 0.4);
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a.modes.size(), b.modes.size());
+  for (size_t i = 0; i < a.modes.size(); ++i) {
+    EXPECT_EQ(a.modes[i].zeta, b.modes[i].zeta);
+    EXPECT_EQ(a.modes[i].label, b.modes[i].label);
+  }
+  EXPECT_EQ(a.response.response.sample_matrix(), b.response.response.sample_matrix());
 }
 
 }  // namespace
