@@ -13,12 +13,15 @@ QuasilinearizationOptions QuasilinearizationOptionsFrom(const SolutionOptions& s
   options.tolerance = solution.ql_tolerance;
   options.max_iterations = solution.ql_max_iterations;
   options.samples = solution.samples;
-  options.jump_samples = solution.jump_samples;
+  // The nodal model is a check on the modal basis to 2e-3 per rev (issue 11): `samples`
+  // serve it where the loads jump (stiff, mu = 0.3: its labelled exponents within 3e-7 of
+  // 128 samples', 23 % less CPU; docs/solvers.md "Nodal model").
+  options.jump_samples = solution.jump_samples.value_or(
+      solution.coordinates == Coordinates::kNodal ? 0 : options.jump_samples);
   options.locate_jumps = solution.locate_jumps;
   options.method = solution.method;
   options.predictive_stop = solution.method == SolutionMethod::kPropagator;
-  // The nodal model is a check on the modal basis to 2e-3 per rev (issue 11); its modes
-  // up to ~800/rev need 4096 intervals for 2e-7 but 1024 for 1e-5 (docs/solvers.md).
+  // Its modes up to ~800/rev need 4096 intervals for 2e-7 but 1024 for 1e-5.
   if (solution.coordinates == Coordinates::kNodal) options.propagator_accuracy = 1e-5;
   return options;
 }

@@ -38,7 +38,9 @@ struct SolutionOptions {
   double ql_tolerance = QuasilinearizationOptions{}.tolerance;
   int ql_max_iterations = QuasilinearizationOptions{}.max_iterations;
   int samples = QuasilinearizationOptions{}.samples;             // linearization samples per period
-  int jump_samples = QuasilinearizationOptions{}.jump_samples;   // where the loads jump
+  // Where the loads jump; unset: 128 in modal coordinates, 0 (`samples`) in nodal ones
+  // (QuasilinearizationOptionsFrom).
+  std::optional<int> jump_samples;
   bool locate_jumps = QuasilinearizationOptions{}.locate_jumps;  // docs/solvers.md Eq. P6
   SolutionMethod method = QuasilinearizationOptions{}.method;
 };

@@ -410,7 +410,9 @@ std::vector<CaseKey> MakeCaseKeys() {
                "the first iterate, with `locate_jumps` and `method = \"propagator\"`: the "
                "table and the response then use max(`samples`, `jump_samples`), since the "
                "interpolation error there falls only algebraically in N "
-               "([solvers.md](solvers.md#propagator-method)); 0: always `samples`"),
+               "([solvers.md](solvers.md#propagator-method)); 0: always `samples`")
+          .Default("128; 0 with `coordinates = \"nodal\"` (its check to 2e-3 per rev needs "
+                   "no more)"),
       Row("solution.locate_jumps", Member([](auto& c) -> auto& { return c.solution.locate_jumps; }))
           .Doc("with `method = \"propagator\"`: locate where the model's loads jump (reversed "
                "flow begins or ends at a station), interpolate B, f and the response with those "
@@ -601,7 +603,7 @@ const char* TypeName(const KeyBinding& b) {
     case KeyType::kBoolean:
       return "boolean";
     case KeyType::kInteger:
-      return "integer";
+      return b.optional ? "integer, optional" : "integer";
     case KeyType::kNumber:
       return b.optional ? "number, optional" : "number";
     case KeyType::kDistribution:

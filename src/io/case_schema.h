@@ -114,18 +114,20 @@ struct CaseKey {
   const Range* RangeFor(const Case& c) const;
 };
 
-// The binding of a number, integer, boolean, optional number, distribution, number array or string
+// The binding of a number, integer, boolean, optional number or integer, distribution, number
+// array or string
 // member, from an accessor `[](auto& c) -> auto& { return c.blade.chord; }`.
 template <class Access>
 KeyBinding Member(Access access) {
   using T = std::remove_cvref_t<decltype(access(std::declval<Case&>()))>;
   KeyBinding b;
-  if constexpr (std::is_same_v<T, std::optional<double>>) {
-    b.type = KeyType::kNumber;
+  if constexpr (std::is_same_v<T, std::optional<double>> || std::is_same_v<T, std::optional<int>>) {
+    using U = typename T::value_type;
+    b.type = std::is_same_v<U, int> ? KeyType::kInteger : KeyType::kNumber;
     b.optional = true;
-    b.set = [access](Case& c, CaseValue v) { access(c) = std::get<double>(v); };
+    b.set = [access](Case& c, CaseValue v) { access(c) = std::get<U>(v); };
     b.get = [access](const Case& c) -> std::optional<CaseValue> {
-      const std::optional<double>& v = access(c);
+      const T& v = access(c);
       if (!v) return std::nullopt;
       return CaseValue(*v);
     };

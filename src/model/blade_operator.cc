@@ -426,133 +426,93 @@ void BladeOperator::CoefficientJacobian(
     if (st.kA_sq != 0.0) local[g](kPhi1, kLocalIndexPhi1) -= tension[g] * st.kA_sq;
   }
 
-  // The chain rule to z = [y, y', y'', d]: part p of field f at station g is
-  // s.row(g * kNumFields + f) times part p of z, and Q = sum_g w_g S_g^T c_g with S_g the
-  // station's rows of s. Only the non-zero columns of S_g are carried, as runs of
-  // consecutive columns (the element's degrees of freedom in nodal coordinates; all in modal
-  // ones).
+  // The chain rule to z = [y, y', y'', d] (docs/theory.md section 10): part p of field f at
+  // station g is S_g (the rows g * kNumFields .. of s) times part p of z, and
+  // Q = G c with G = S^T W (W the stations' weights),
   //   dc_g = sum_p L_g^p S_g dz_p + L_g^u du_g + t_g dN_g + L_g^d dd,
   // with the foreshortening's du[c] = (inboard integral) di[c], di[c] the derivative of its
   // integrand's part c, and the tension's dN = -(outboard integral) dP0_x (AddTension's
-  // coefficient t_g of dN: -v', -w', -kA^2 (theta_tw' + phi')). The non-local terms are summed
-  // as (n x ns) matrices times the integrals times the stations' sparse rows.
+  // coefficient t_g of dN: -v', -w', -kA^2 (theta_tw' + phi')). Each part is one product
+  // of G with the stacked L_g^p S_g, and the non-local terms (n x ns) matrices times the
+  // integrals times the stacked rows.
+  const int nf = ns * kNumFields;
+  Eigen::MatrixXd gt(n, nf);  // G
+  for (int g = 0; g < ns; ++g)
+    gt.middleCols(g * kNumFields, kNumFields).noalias() =
+        mesh_.stations()[g].weight * s.middleRows(g * kNumFields, kNumFields).transpose();
   dforces->setZero(n, nz);
   if (ddisc) ddisc->setZero(3, nz);
   const Eigen::MatrixXd& in = mesh_.inboard_integral();
   const Eigen::MatrixXd& out = mesh_.outboard_integral();
-  // Columns of dq per unit of dN_g and du_g[c]: w_g S_g^T t_g and w_g S_g^T L_g^u[c].
-  Eigen::MatrixXd ht = Eigen::MatrixXd::Zero(n, ns);
-  std::array<Eigen::MatrixXd, 3> hu;
-  for (auto& h : hu) h = Eigen::MatrixXd::Zero(n, ns);
-  std::array<Eigen::Matrix<double, 3, Eigen::Dynamic>, 3> hdisc;
-  for (auto& h : hdisc) h = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, ns);
-  // Per station: the non-zero columns of S_g as runs of consecutive columns, S_g on them
-  // (sc, kNumFields x m, the runs one after the other), dP0_x's local part on them (a).
-  struct Run {
-    int column, offset, length;
-  };
-  std::vector<std::vector<Run>> runs(ns);
-  std::vector<Eigen::MatrixXd> sc(ns);
-  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> a(ns);
-  Eigen::MatrixXd p0x_d = Eigen::MatrixXd::Zero(ns, 3);  // dP0_x / dd
-  Eigen::Matrix<double, kRows, kNumFields> lp;
-  Eigen::MatrixXd wst, ls, block, wd;
-  Eigen::VectorXd wv;
+  // Columns of dq per unit of dN_g and du_g[c]: w_g S_g^T t_g and w_g S_g^T L_g^u[c]; the
+  // local parts of dP0_x (ap) and of the disc loads.
+  Eigen::MatrixXd ht(n, ns), ls(nf, 3 * n), ap(ns, 3 * n);
   for (int g = 0; g < ns; ++g) {
     const auto& st = mesh_.stations()[g];
-    const Local& l = local[g];
-    const auto sg = s.middleRows(g * kNumFields, kNumFields);
-    int m = 0;
-    for (int j = 0; j < n; ++j) {
-      if (sg.col(j).isZero(0.0)) continue;
-      if (runs[g].empty() || runs[g].back().column + runs[g].back().length != j)
-        runs[g].push_back({j, m, 0});
-      ++runs[g].back().length;
-      ++m;
-    }
-    sc[g].resize(kNumFields, m);
-    for (const Run& r : runs[g])
-      sc[g].middleCols(r.offset, r.length) = sg.middleCols(r.column, r.length);
-    wst.noalias() = st.weight * sc[g].transpose();  // m x kNumFields
-    a[g].resize(3, m);
-    for (int p = 0; p < 3; ++p) {
-      lp.setZero();
-      for (int j = 0; j < kLocalIndexU; ++j)
-        if (kLocalInputs[j].part == p) lp.col(kLocalInputs[j].field) = l.col(j);
-      ls.noalias() = lp * sc[g];  // kRows x m
-      block.noalias() = wst * ls.topRows(kNumFields);
-      for (const Run& rk : runs[g]) {
-        for (const Run& ri : runs[g])
-          dforces->block(ri.column, p * n + rk.column, ri.length, rk.length) +=
-              block.block(ri.offset, rk.offset, ri.length, rk.length);
-        if (ddisc)
-          ddisc->middleCols(p * n + rk.column, rk.length) +=
-              ls.block(kRowDisc, rk.offset, 3, rk.length);
-      }
-      a[g].row(p) = ls.row(kRowP0x);
-    }
-    auto scatter = [&](const Eigen::VectorXd& v, Eigen::MatrixXd* h) {
-      for (const Run& r : runs[g])
-        h->col(g).segment(r.column, r.length) = v.segment(r.offset, r.length);
-    };
     Eigen::Matrix<double, kNumFields, 1> t = Eigen::Matrix<double, kNumFields, 1>::Zero();
     t(kV1) = -fields[g][kV1].v;
     t(kW1) = -fields[g][kW1].v;
     if (st.kA_sq != 0.0) t(kPhi1) = -st.kA_sq * (st.twist_rate + fields[g][kPhi1].v);
-    wv.noalias() = wst * t;
-    scatter(wv, &ht);
-    if (foreshortening)
-      for (int c = 0; c < 3; ++c) {
-        wv.noalias() = wst * l.col(kLocalIndexU + c).head<kNumFields>();
-        scatter(wv, &hu[c]);
-        hdisc[c].col(g) = l.col(kLocalIndexU + c).tail<3>();
-      }
-    if (inflow) {
-      wd.noalias() = wst * l.block<kNumFields, 3>(0, kLocalIndexInflow);
-      for (const Run& r : runs[g])
-        dforces->block(r.column, 3 * n, r.length, 3) += wd.middleRows(r.offset, r.length);
-      p0x_d.row(g) = l.block<1, 3>(kRowP0x, kLocalIndexInflow);
-      if (ddisc) ddisc->rightCols<3>() += l.block<3, 3>(kRowDisc, kLocalIndexInflow);
-    }
+    ht.col(g).noalias() = gt.middleCols(g * kNumFields, kNumFields) * t;
   }
-  // dq = ... + ht dN, dN = -out (a + sum_c diag(L^u_P0x[c]) du[c] + P0x_d dd).
   const Eigen::MatrixXd to = ht * out;  // n x ns
-  for (int h = 0; h < ns; ++h)
-    for (int p = 0; p < 3; ++p)
-      for (const Run& r : runs[h])
-        dforces->middleCols(p * n + r.column, r.length).noalias() -=
-            to.col(h) * a[h].block(p, r.offset, 1, r.length);
-  if (inflow) dforces->rightCols<3>().noalias() -= to * p0x_d;
+  Eigen::Matrix<double, kRows, kNumFields> lp;
+  Eigen::Matrix<double, kRows, Eigen::Dynamic> lsg(kRows, n);
+  for (int g = 0; g < ns; ++g)
+    for (int p = 0; p < 3; ++p) {
+      lp.setZero();
+      for (int j = 0; j < kLocalIndexU; ++j)
+        if (kLocalInputs[j].part == p) lp.col(kLocalInputs[j].field) = local[g].col(j);
+      lsg.noalias() = lp.lazyProduct(s.middleRows(g * kNumFields, kNumFields));
+      ls.block(g * kNumFields, p * n, kNumFields, n) = lsg.topRows<kNumFields>();
+      ap.block(g, p * n, 1, n) = lsg.row(kRowP0x);
+      if (ddisc) ddisc->middleCols(p * n, n) += lsg.bottomRows<3>();
+    }
+  // dq = ... + ht dN, dN = -out (ap dz + sum_c diag(L^u_P0x[c]) du[c] + P0x_d dd).
+  dforces->leftCols(3 * n).noalias() = gt * ls;
+  dforces->leftCols(3 * n).noalias() -= to * ap;
+  if (inflow) {
+    Eigen::MatrixXd ld(nf, 3), p0x_d(ns, 3);
+    for (int g = 0; g < ns; ++g) {
+      ld.middleRows(g * kNumFields, kNumFields) =
+          local[g].block<kNumFields, 3>(0, kLocalIndexInflow);
+      p0x_d.row(g) = local[g].block<1, 3>(kRowP0x, kLocalIndexInflow);
+      if (ddisc) ddisc->rightCols<3>() += local[g].block<3, 3>(kRowDisc, kLocalIndexInflow);
+    }
+    dforces->rightCols<3>().noalias() += gt * ld;
+    dforces->rightCols<3>().noalias() -= to * p0x_d;
+  }
   if (foreshortening) {
     // du[c] = in di[c]; the integrand -(v' v' + w' w')/2 - kA^2 (theta_tw' phi' + phi' phi'/2)
     // is a jet product, whose part c depends on part q <= c of each factor with the Leibniz
     // weight binom(c, q).
     constexpr double kBinomial[3][3] = {{1, 0, 0}, {1, 1, 0}, {1, 2, 1}};
-    Eigen::MatrixXd k;
-    Eigen::Matrix<double, 3, Eigen::Dynamic> kd;
-    Eigen::RowVectorXd l0(ns), di;
+    Eigen::MatrixXd hu(n, ns), k, di(ns, n);
+    Eigen::Matrix<double, 3, Eigen::Dynamic> hdisc(3, ns), kd;
+    Eigen::RowVectorXd l0(ns);
     for (int c = 0; c < 3; ++c) {
-      for (int g = 0; g < ns; ++g) l0(g) = local[g](kRowP0x, kLocalIndexU + c);
-      k.noalias() = (hu[c] - to * l0.asDiagonal()) * in;  // n x ns
-      kd.noalias() = hdisc[c] * in;
-      for (int h = 0; h < ns; ++h) {
-        const auto& st = mesh_.stations()[h];
-        for (int q = 0; q <= c; ++q) {
-          const double b = kBinomial[c][q];
-          di.noalias() = -(b * JetPart(fields[h][kV1], c - q)) * sc[h].row(kV1) -
-                         (b * JetPart(fields[h][kW1], c - q)) * sc[h].row(kW1);
+      for (int g = 0; g < ns; ++g) {
+        const auto lu = local[g].col(kLocalIndexU + c);
+        hu.col(g).noalias() = gt.middleCols(g * kNumFields, kNumFields) * lu.head<kNumFields>();
+        l0(g) = lu(kRowP0x);
+        hdisc.col(g) = lu.tail<3>();
+      }
+      k.noalias() = (hu - to * l0.asDiagonal()) * in;  // n x ns
+      if (ddisc) kd.noalias() = hdisc * in;
+      for (int q = 0; q <= c; ++q) {
+        const double b = kBinomial[c][q];
+        for (int h = 0; h < ns; ++h) {
+          const auto& st = mesh_.stations()[h];
+          const auto sh = s.middleRows(h * kNumFields, kNumFields);
+          di.row(h).noalias() = -(b * JetPart(fields[h][kV1], c - q)) * sh.row(kV1) -
+                                (b * JetPart(fields[h][kW1], c - q)) * sh.row(kW1);
           if (st.kA_sq != 0.0)
-            di.noalias() -= (st.kA_sq * (b * JetPart(fields[h][kPhi1], c - q) +
-                                         (q == c ? st.twist_rate : 0.0))) *
-                            sc[h].row(kPhi1);
-          for (const Run& r : runs[h]) {
-            dforces->middleCols(q * n + r.column, r.length).noalias() +=
-                k.col(h) * di.segment(r.offset, r.length);
-            if (ddisc)
-              ddisc->middleCols(q * n + r.column, r.length).noalias() +=
-                  kd.col(h) * di.segment(r.offset, r.length);
-          }
+            di.row(h).noalias() -= (st.kA_sq * (b * JetPart(fields[h][kPhi1], c - q) +
+                                                (q == c ? st.twist_rate : 0.0))) *
+                                   sh.row(kPhi1);
         }
+        dforces->middleCols(q * n, n).noalias() += k * di;
+        if (ddisc) ddisc->middleCols(q * n, n).noalias() += kd * di;
       }
     }
   }

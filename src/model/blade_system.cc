@@ -16,12 +16,11 @@ namespace {
 // Forward AD through the whole operator (BladeOperator::Coefficients) costs one pass per
 // kAdChunk of the 3n (3n + 3 with inflow) inputs; the station-local AD
 // (BladeOperator::CoefficientJacobian) three passes per station and the chain rule. One
-// Jacobian (bench/blade_system_bench, CPU medians of 5-9 on the shared 2-core machine,
-// load 3.5-5): 6 modes (3 passes) 121-145 us whole against 205 us local; 12 modes (5
-// passes) 206-258 us whole, 210-255 us local, the same within the noise; nodal (30 dofs,
-// 12 passes) 556-710 us whole, 229-300 us local. The station-local AD serves from 6 passes
-// (bases of 14 modes and more, the nodal model).
-constexpr int kStationLocalPasses = 6;
+// Jacobian (bench/blade_system_bench, CPU medians of 3, session 11): 6 modes (3 passes)
+// 141 us whole against 154-159 us local; 12 modes (5 passes) 247 us whole, 188-192 us
+// local; nodal (30 dofs, 12 passes) 556-710 us whole (session 9), 360-367 us local. The
+// station-local AD serves from 4 passes (bases of 10 modes and more, the nodal model).
+constexpr int kStationLocalPasses = 4;
 bool StationLocal(int inputs) { return (inputs + kAdChunk - 1) / kAdChunk >= kStationLocalPasses; }
 
 // Q = sum_g w_g S_g^T c_g (Q = g c), its Jacobian `dforces` with respect to

@@ -178,7 +178,8 @@ TEST(BladeSystemJacobianTest, StationLocalAdIsTheWholeOperatorAd) {
   table.model = SectionModelType::kTable;
   table.table = std::make_shared<const AirfoilTable>(
       ReadC81File(std::string(ROTORAERO_SOURCE_DIR) + "/cases/airfoils/naca0012.c81"));
-  // 6 modes: BladeSystem takes the whole-operator AD; 14 modes and nodal: the station-local.
+  // 6 modes: BladeSystem takes the whole-operator AD; 14 modes (like the default 12) and
+  // nodal: the station-local.
   const std::vector<std::pair<Coordinates, int>> bases = {
       {Coordinates::kModal, 6}, {Coordinates::kModal, 14}, {Coordinates::kNodal, 6}};
   for (const auto& [coordinates, modes] : bases)
