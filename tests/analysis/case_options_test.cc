@@ -68,6 +68,23 @@ TEST(CaseOptionsTest, QuasilinearizationOptionsFromSolutionOptions) {
   EXPECT_THROW(bad.Validate(), UsageError);
 }
 
+// jump_samples not given: 128 for modal bases (issue 11's 1e-6), `samples` for the nodal
+// model (its 2e-3 check); given: that value in both coordinates.
+TEST(CaseOptionsTest, JumpSamplesDefaultPerCoordinates) {
+  SolutionOptions s;
+  EXPECT_FALSE(s.jump_samples.has_value());
+  EXPECT_EQ(QuasilinearizationOptionsFrom(s).jump_samples, 128);
+  EXPECT_EQ(QuasilinearizationOptionsFrom(s).jump_samples,
+            QuasilinearizationOptions{}.jump_samples);
+  s.coordinates = Coordinates::kNodal;
+  EXPECT_EQ(QuasilinearizationOptionsFrom(s).jump_samples, 0);
+  s.jump_samples = 256;
+  EXPECT_EQ(QuasilinearizationOptionsFrom(s).jump_samples, 256);
+  s.coordinates = Coordinates::kModal;
+  s.jump_samples = 0;
+  EXPECT_EQ(QuasilinearizationOptionsFrom(s).jump_samples, 0);
+}
+
 TEST(CaseOptionsTest, RigidFlapParametersOfTheCase) {
   Case c;
   c.model.lock_number = 7.0;
