@@ -15,6 +15,7 @@
 #include "core/constants.h"
 #include "fem/structure.h"
 #include "model/blade_system.h"
+#include "support/paper_blade.h"
 
 namespace rotoraero {
 namespace {
@@ -157,18 +158,11 @@ std::unique_ptr<BladeSystem> MakeBlade(const Structure& s, Coordinates coordinat
 }
 
 Structure MakeStructure() {
-  BladeProperties blade;
-  blade.EI_flap = Distribution(0.01);
-  blade.EI_lag = Distribution(0.03);
-  blade.GJ = Distribution(0.002);
-  blade.targets = {.flap1 = 1.125, .lag1 = 1.42, .torsion1 = 3.17};
-  blade.x_I = Distribution(0.05);
-  blade.x_A = Distribution(-0.05);
+  BladeProperties blade = testing_support::PaperTestBlade();
   blade.kA = Distribution(0.02);
   blade.km1 = Distribution(0.01);
   blade.root_offset = 0.05;
   blade.precone_deg = 2.0;
-  blade.twist_deg = Distribution({0.0, 1.0}, {0.0, -8.0});
   return BuildStructure(blade, 5);
 }
 

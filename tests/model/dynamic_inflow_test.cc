@@ -11,6 +11,7 @@
 #include "aero/inflow.h"
 #include "core/constants.h"
 #include "fem/structure.h"
+#include "support/paper_blade.h"
 #include "system/jacobian_check.h"
 
 namespace rotoraero {
@@ -21,16 +22,9 @@ struct Blade {
   std::unique_ptr<BladeSystem> sys;
 };
 
-// The blade of jacobian_check_test.cc (the paper's frequencies, offsets, twist, air).
+// The test blade (testing_support::PaperTestBlade) with air.
 Blade MakeBlade(JacobianMethod jacobian, const OperatingPoint& op) {
-  BladeProperties blade;
-  blade.EI_flap = Distribution(0.01);
-  blade.EI_lag = Distribution(0.03);
-  blade.GJ = Distribution(0.002);
-  blade.targets = {.flap1 = 1.125, .lag1 = 1.42, .torsion1 = 3.17};
-  blade.x_I = Distribution(0.05);
-  blade.x_A = Distribution(-0.05);
-  blade.twist_deg = Distribution({0.0, 1.0}, {0.0, -8.0});
+  const BladeProperties blade = testing_support::PaperTestBlade();
   Blade b{BuildStructure(blade, 5), nullptr};
   BladeSystemOptions o;
   o.jacobian = jacobian;

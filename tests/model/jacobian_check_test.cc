@@ -9,6 +9,7 @@
 #include "fem/structure.h"
 #include "model/blade_system.h"
 #include "model/rigid_flap.h"
+#include "support/paper_blade.h"
 
 namespace rotoraero {
 namespace {
@@ -21,14 +22,7 @@ struct Blade {
 // A uniform hingeless blade of the paper's frequencies (1.125, 1.42, 3.17 per rev), with
 // offsets, twist and air, at a trimmed-like operating point in forward flight.
 Blade MakeBlade(Coordinates coordinates, JacobianMethod jacobian) {
-  BladeProperties blade;
-  blade.EI_flap = Distribution(0.01);
-  blade.EI_lag = Distribution(0.03);
-  blade.GJ = Distribution(0.002);
-  blade.targets = {.flap1 = 1.125, .lag1 = 1.42, .torsion1 = 3.17};
-  blade.x_I = Distribution(0.05);
-  blade.x_A = Distribution(-0.05);
-  blade.twist_deg = Distribution({0.0, 1.0}, {0.0, -8.0});
+  const BladeProperties blade = testing_support::PaperTestBlade();
   Blade b{BuildStructure(blade, 5), nullptr};
   const OperatingPoint op{.theta0 = 8.0 * kDegToRad,
                           .theta1c = 1.0 * kDegToRad,
