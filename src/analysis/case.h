@@ -37,7 +37,7 @@ struct SolutionOptions {
   FloquetAlgorithm floquet = QuasilinearizationOptions{}.floquet;
   double ql_tolerance = QuasilinearizationOptions{}.tolerance;
   int ql_max_iterations = QuasilinearizationOptions{}.max_iterations;
-  int samples = QuasilinearizationOptions{}.samples;             // linearization samples per period
+  int samples = QuasilinearizationOptions{}.samples;  // linearization samples per period
   // Where the loads jump; unset: 128 in modal coordinates, 0 (`samples`) in nodal ones
   // (QuasilinearizationOptionsFrom).
   std::optional<int> jump_samples;
