@@ -208,15 +208,13 @@ class Monodromy {
  public:
   Monodromy(const PeriodicInterpolant& B, const Eigen::MatrixXd& B0, int n, int* computed)
       : n_(n), k_(B.samples()), h_(2.0 * kPi / k_), B0_(B0), computed_(computed) {
-    Eigen::VectorXd entries;
-    for (int k = 0; k < k_; ++k) {
-      double psi[2];
-      GaussPoints(k, k_, &psi[0], &psi[1]);
-      for (double p : psi) {
-        B.Evaluate(p, &entries, nullptr);
-        d_.push_back(Eigen::Map<const Eigen::MatrixXd>(entries.data(), n_, n_) - B0_);
-      }
-    }
+    std::vector<double> psi(2 * k_);
+    for (int k = 0; k < k_; ++k) GaussPoints(k, k_, &psi[2 * k], &psi[2 * k + 1]);
+    Eigen::MatrixXd entries;
+    B.EvaluateMany(psi, &entries);
+    d_.reserve(psi.size());
+    for (Eigen::Index j = 0; j < entries.cols(); ++j)
+      d_.push_back(Eigen::Map<const Eigen::MatrixXd>(entries.col(j).data(), n_, n_) - B0_);
   }
   int intervals() const { return k_; }
   // exp(Omega_k) at s, k = 0..K-1 (those of s = 1 are kept: the continuation ends there,

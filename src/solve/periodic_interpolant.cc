@@ -88,31 +88,68 @@ Eigen::MatrixXd PeriodicInterpolant::JumpTerms(const std::vector<double>& psi) c
   return terms;
 }
 
+namespace {
+
+// The weights of the discrete Fourier sums of n samples for the harmonics k0..k0+width-1
+// (the mean and Nyquist terms carry half the weight of the others, and their sines are
+// zero): column i of *wc, *ws for k = k0 + i.
+void FourierWeights(int n, int k0, int width, Eigen::MatrixXd* wc, Eigen::MatrixXd* ws) {
+  const SampleAngles& angles = SampleAnglesOf(n);
+  const int k_max = n / 2;
+  wc->resize(n, width);
+  ws->resize(n, width);
+  for (int i = 0; i < width; ++i) {
+    const int k = k0 + i;
+    const bool half = k == 0 || (n % 2 == 0 && k == k_max);
+    const double scale = (half ? 1.0 : 2.0) / n;
+    for (int j = 0; j < n; ++j) {
+      const int m = static_cast<int>(static_cast<long>(k) * j % n);
+      (*wc)(j, i) = scale * angles.cos[m];
+      (*ws)(j, i) = half ? 0.0 : scale * angles.sin[m];
+    }
+  }
+}
+
+// Harmonics per product in Fit (bounded work memory for large N).
+constexpr int kFitBlock = 64;
+// Up to this many samples the weights of every block are kept per thread.
+constexpr int kMaxCachedWeights = 512;
+
+struct WeightBlock {
+  Eigen::MatrixXd wc, ws;
+};
+
+// The weight blocks of n samples (n <= kMaxCachedWeights), computed once per thread.
+const std::vector<WeightBlock>& CachedWeights(int n) {
+  thread_local std::map<int, std::vector<WeightBlock>> cache;
+  std::vector<WeightBlock>& blocks = cache[n];
+  if (blocks.empty()) {
+    const int k_max = n / 2;
+    for (int k0 = 0; k0 <= k_max; k0 += kFitBlock) {
+      WeightBlock& b = blocks.emplace_back();
+      FourierWeights(n, k0, std::min(kFitBlock, k_max + 1 - k0), &b.wc, &b.ws);
+    }
+  }
+  return blocks;
+}
+
+}  // namespace
+
 void PeriodicInterpolant::Fit(const Eigen::MatrixXd& samples) {
-  const SampleAngles& angles = SampleAnglesOf(n_);
   const int d = static_cast<int>(samples.rows());
   const int k_max = n_ / 2;
   coefficients_.resize(d, 2 * (k_max + 1));
-  // The discrete Fourier sums as products with the weights of kBlock harmonics at a time
-  // (bounded work memory for large N): the mean and Nyquist terms carry half the weight of
-  // the others, and their sines are zero.
-  constexpr int kBlock = 64;
-  Eigen::MatrixXd wc(n_, std::min(kBlock, k_max + 1)), ws(n_, wc.cols());
-  for (int k0 = 0; k0 <= k_max; k0 += kBlock) {
-    const int width = std::min(kBlock, k_max + 1 - k0);
-    for (int i = 0; i < width; ++i) {
-      const int k = k0 + i;
-      const bool half = k == 0 || (n_ % 2 == 0 && k == k_max);
-      const double scale = (half ? 1.0 : 2.0) / n_;
-      for (int j = 0; j < n_; ++j) {
-        const int m = static_cast<int>(static_cast<long>(k) * j % n_);
-        wc(j, i) = scale * angles.cos[m];
-        ws(j, i) = half ? 0.0 : scale * angles.sin[m];
-      }
-    }
-    coefficients_.middleCols(k0, width).noalias() = samples * wc.leftCols(width);
-    coefficients_.middleCols(k_max + 1 + k0, width).noalias() = samples * ws.leftCols(width);
+  // The discrete Fourier sums as products with the weights of kFitBlock harmonics at a time.
+  const std::vector<WeightBlock>* cached = n_ <= kMaxCachedWeights ? &CachedWeights(n_) : nullptr;
+  WeightBlock work;
+  for (int k0 = 0, b = 0; k0 <= k_max; k0 += kFitBlock, ++b) {
+    const int width = std::min(kFitBlock, k_max + 1 - k0);
+    if (!cached) FourierWeights(n_, k0, width, &work.wc, &work.ws);
+    const WeightBlock& w = cached ? (*cached)[b] : work;
+    coefficients_.middleCols(k0, width).noalias() = samples * w.wc;
+    coefficients_.middleCols(k_max + 1 + k0, width).noalias() = samples * w.ws;
   }
+  if (d <= kMaxRowMajorRows) row_major_ = coefficients_;
 }
 
 namespace {
@@ -141,6 +178,45 @@ void Harmonics(double psi, int k_max, double* t) {
   }
 }
 
+// Column j: Harmonics(psi[j], k_max). The propagators ask for the same Gauss points at
+// every iteration and every point of a sweep, so up to kHarmonicTables tables of at most
+// kMaxHarmonicTable entries are kept per thread (replaced in turn).
+constexpr int kHarmonicTables = 32;
+constexpr Eigen::Index kMaxHarmonicTable = 16384;
+
+const Eigen::MatrixXd& HarmonicsAt(const std::vector<double>& psi, int k_max) {
+  struct Table {
+    int k_max = -1;
+    std::vector<double> psi;
+    Eigen::MatrixXd t;
+  };
+  thread_local std::vector<Table> tables;
+  thread_local std::size_t next = 0;
+  thread_local Table work;
+  if (tables.capacity() == 0) tables.reserve(kHarmonicTables);  // references stay valid
+  const auto rows = static_cast<Eigen::Index>(2 * (k_max + 1));
+  const auto cols = static_cast<Eigen::Index>(psi.size());
+  const bool keep = rows * cols <= kMaxHarmonicTable;
+  if (keep) {
+    for (const Table& t : tables)
+      if (t.k_max == k_max && t.psi == psi) return t.t;
+  }
+  Table* table = &work;
+  if (keep) {
+    if (tables.size() < kHarmonicTables) {
+      table = &tables.emplace_back();
+    } else {
+      table = &tables[next];
+      next = (next + 1) % kHarmonicTables;
+    }
+  }
+  table->k_max = k_max;
+  table->psi = psi;
+  table->t.resize(rows, cols);
+  for (Eigen::Index j = 0; j < cols; ++j) Harmonics(psi[j], k_max, table->t.col(j).data());
+  return table->t;
+}
+
 }  // namespace
 
 void PeriodicInterpolant::Evaluate(double psi, Eigen::VectorXd* x, Eigen::VectorXd* xdot) const {
@@ -150,7 +226,11 @@ void PeriodicInterpolant::Evaluate(double psi, Eigen::VectorXd* x, Eigen::Vector
   thread_local Eigen::VectorXd t, dt;  // [cos(k psi); sin(k psi)], its derivative
   t.resize(2 * (k_max + 1));
   Harmonics(psi, k_max, t.data());
-  if (x) x->noalias() = coefficients_ * t;
+  // A few rows: each a contiguous dot product (Eigen's column-major product with fewer
+  // rows than a packet is scalar).
+  const bool rows = row_major_.size() > 0;
+  if (x && rows) x->noalias() = row_major_ * t;
+  if (x && !rows) x->noalias() = coefficients_ * t;
   if (x && !jump_psi_.empty()) *x += JumpTerms({psi});
   if (xdot) {
     dt.resize(t.size());
@@ -158,7 +238,10 @@ void PeriodicInterpolant::Evaluate(double psi, Eigen::VectorXd* x, Eigen::Vector
       dt(k) = -k * t(k_max + 1 + k);
       dt(k_max + 1 + k) = k * t(k);
     }
-    xdot->noalias() = coefficients_ * dt;
+    if (rows)
+      xdot->noalias() = row_major_ * dt;
+    else
+      xdot->noalias() = coefficients_ * dt;
     if (!jump_psi_.empty()) {
       *xdot -= jumps_.rowwise().sum() / (2.0 * kPi);  // H' = -1 / (2 pi), G' = H
       for (std::size_t c = 0; c < jump_psi_.size() && slope_jumps_.size() > 0; ++c)
@@ -177,9 +260,7 @@ Eigen::VectorXd PeriodicInterpolant::Mean() const {
 void PeriodicInterpolant::EvaluateMany(const std::vector<double>& psi, Eigen::MatrixXd* x) const {
   ROTORAERO_ASSERT(n_ > 0);
   const int k_max = static_cast<int>(coefficients_.cols()) / 2 - 1;
-  thread_local Eigen::MatrixXd t;
-  t.resize(2 * (k_max + 1), static_cast<Eigen::Index>(psi.size()));
-  for (std::size_t j = 0; j < psi.size(); ++j) Harmonics(psi[j], k_max, t.col(j).data());
+  const Eigen::MatrixXd& t = HarmonicsAt(psi, k_max);
   x->resize(coefficients_.rows(), t.cols());
   x->noalias() = coefficients_ * t;
   if (!jump_psi_.empty()) *x += JumpTerms(psi);

@@ -63,6 +63,9 @@ class PeriodicInterpolant {
   Eigen::MatrixXd samples_;
   // d x 2 (K + 1): the coefficients of cos(k psi), k = 0..K, then of sin(k psi).
   Eigen::MatrixXd coefficients_;
+  // The same, row-major, for Evaluate if there are at most kMaxRowMajorRows rows.
+  static constexpr int kMaxRowMajorRows = 32;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> row_major_;
   std::vector<double> jump_psi_;
   Eigen::MatrixXd jumps_, slope_jumps_;  // d x C (slope_jumps_: or empty)
 

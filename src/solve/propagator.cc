@@ -8,13 +8,15 @@
 
 #include "core/constants.h"
 #include "core/error.h"
+#include "solve/small_exponential.h"
 
 namespace rotoraero {
 
 namespace {
 
-// Few-state systems (the rigid flapping blade) use fixed-size work matrices: no
-// allocation and unrolled products per interval. N = Eigen::Dynamic: any size.
+// Few-state systems (the rigid flapping blade) use fixed-size work matrices and the
+// Taylor exponential of solve/small_exponential.h: no allocation and unrolled products
+// per interval. N = Eigen::Dynamic: any size, Eigen's Pade exponential.
 template <int N>
 constexpr int kPlusOne = N == Eigen::Dynamic ? Eigen::Dynamic : N + 1;
 
@@ -143,7 +145,10 @@ Propagators PropagatorsOfSize(const LinearSamples& Bf, int n, const std::vector<
     if (k == 0) d = UsefulBalancing(omega);
     if (d.size() > 0) Similarity(d, &omega, false);
     if (!forced) {
-      exp_omega = omega.exp();
+      if constexpr (N != Eigen::Dynamic)
+        SmallExponential<N>(omega, nullptr, &exp_omega, nullptr);
+      else
+        exp_omega = omega.exp();
       if (d.size() > 0) Similarity(d, &exp_omega, true);
       p.E[k] = exp_omega;
       continue;
@@ -160,11 +165,17 @@ Propagators PropagatorsOfSize(const LinearSamples& Bf, int n, const std::vector<
       const double norm = omega.cwiseAbs().colwise().sum().maxCoeff();
       if (column > norm && norm > 0.0) s = std::exp2(std::ceil(std::log2(column / norm)));
     }
-    augmented.topLeftCorner(n, n) = omega;
-    augmented.topRightCorner(n, 1) = w / s;
-    e = augmented.exp();
-    exp_omega = e.topLeftCorner(n, n);
-    w = e.topRightCorner(n, 1) * s;
+    if constexpr (N != Eigen::Dynamic) {
+      const V scaled = w / s;
+      SmallExponential<N>(omega, &scaled, &exp_omega, &w);
+      w *= s;
+    } else {
+      augmented.topLeftCorner(n, n) = omega;
+      augmented.topRightCorner(n, 1) = w / s;
+      e = augmented.exp();
+      exp_omega = e.topLeftCorner(n, n);
+      w = e.topRightCorner(n, 1) * s;
+    }
     if (d.size() > 0) {
       Similarity(d, &exp_omega, true);
       w.array() /= d.array();
@@ -194,7 +205,10 @@ std::vector<Eigen::MatrixXd> MagnusPropagators(const std::vector<Eigen::MatrixXd
       omega = Magnus(a1, a2, h);
       if (k == 0) d = UsefulBalancing(omega);
       if (d.size() > 0) Similarity(d, &omega, false);
-      exp_omega = omega.exp();
+      if constexpr (decltype(size)::value != Eigen::Dynamic)
+        SmallExponential<decltype(size)::value>(omega, nullptr, &exp_omega, nullptr);
+      else
+        exp_omega = omega.exp();
       if (d.size() > 0) Similarity(d, &exp_omega, true);
       e[k] = exp_omega;
     }

@@ -37,6 +37,37 @@ TEST(PeriodicInterpolantTest, EvaluateManyIsEvaluateAtEachAzimuth) {
   }
 }
 
+// The harmonics of EvaluateMany's azimuths are kept per thread: asking again for the
+// same azimuths, or with another interpolant of the same N, gives the same values.
+TEST(PeriodicInterpolantTest, EvaluateManyRepeatsItself) {
+  const int N = 16;
+  Eigen::MatrixXd samples(2, N), other(1, N);
+  const auto psi_j = PeriodicInterpolant::Azimuths(N);
+  for (int j = 0; j < N; ++j) {
+    samples.col(j) = Trig(psi_j[j]);
+    other(0, j) = std::cos(2.0 * psi_j[j]);
+  }
+  const PeriodicInterpolant p(samples), q(other);
+  std::vector<double> psi{0.1, 0.7, 2.0};
+  Eigen::MatrixXd first, again, x;
+  p.EvaluateMany(psi, &first);
+  q.EvaluateMany(psi, &x);
+  p.EvaluateMany(psi, &again);
+  EXPECT_EQ(first, again);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(x(0, i), std::cos(2.0 * psi[i]), 1e-14);
+  psi[1] = 0.8;  // other azimuths: not the kept table
+  p.EvaluateMany(psi, &again);
+  EXPECT_EQ(first.col(0), again.col(0));
+  EXPECT_LT((again.col(1) - Trig(0.8)).lpNorm<Eigen::Infinity>(), 1e-13);
+  // More tables than are kept, and a large one that is not kept.
+  for (int i = 0; i < 40; ++i) p.EvaluateMany({0.01 * i}, &x);
+  std::vector<double> many(10000, 0.3);
+  p.EvaluateMany(many, &x);
+  EXPECT_LT((x.col(9999) - Trig(0.3)).lpNorm<Eigen::Infinity>(), 1e-13);
+  p.EvaluateMany({0.1, 0.7, 2.0}, &again);
+  EXPECT_EQ(first, again);
+}
+
 // A piecewise-smooth function: sin psi + 0.3 cos 2 psi, plus (1 + 0.5 sin psi) on
 // [a, b). Its jumps at a and b are +-(1 + 0.5 sin), those of its slope +-0.5 cos.
 constexpr double kA = 3.7, kB = 5.2;
