@@ -224,19 +224,36 @@ void GaussPoints(int k, int intervals, double* psi1, double* psi2) {
 
 Eigen::MatrixXd Propagators::Monodromy() const {
   ROTORAERO_ASSERT(!E.empty());
-  Eigen::MatrixXd phi = E.front();
-  for (std::size_t k = 1; k < E.size(); ++k) phi = E[k] * phi;
-  return phi;
+  return WithSize(static_cast<int>(E.front().rows()), [&](auto size) -> Eigen::MatrixXd {
+    constexpr int N = decltype(size)::value;
+    Eigen::Matrix<double, N, N> phi = E.front();
+    for (std::size_t k = 1; k < E.size(); ++k) {
+      if constexpr (N == Eigen::Dynamic)
+        phi = E[k] * phi;
+      else
+        phi = Eigen::Map<const Eigen::Matrix<double, N, N>>(E[k].data()) * phi;
+    }
+    return phi;
+  });
 }
 
 std::vector<Eigen::VectorXd> Propagators::March(const Eigen::VectorXd& q0) const {
   std::vector<Eigen::VectorXd> q{q0};
   q.reserve(E.size() + 1);
-  for (std::size_t k = 0; k < E.size(); ++k) {
-    Eigen::VectorXd next = E[k] * q.back();
-    if (!g.empty()) next += g[k];
-    q.push_back(std::move(next));
-  }
+  WithSize(static_cast<int>(q0.size()), [&](auto size) {
+    constexpr int N = decltype(size)::value;
+    using V = Eigen::Matrix<double, N, 1>;
+    for (std::size_t k = 0; k < E.size(); ++k) {
+      V next;
+      if constexpr (N == Eigen::Dynamic)
+        next = E[k] * q.back();
+      else
+        next = Eigen::Map<const Eigen::Matrix<double, N, N>>(E[k].data()) *
+               Eigen::Map<const V>(q.back().data());
+      if (!g.empty()) next += g[k];
+      q.emplace_back(std::move(next));
+    }
+  });
   return q;
 }
 

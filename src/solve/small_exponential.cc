@@ -26,14 +26,50 @@ void SmallExponential(const Eigen::Matrix<double, N, N>& omega,
     ++m;
     term *= nu / (m + 1);
   }
-  // Horner: [T, t] <- I + (X / k) [[T, t], [0, 1]], k = m..1, X = [[a, w], [0, 0]].
-  M T = M::Identity();
+  // Paterson & Stockmeyer (SIAM J. Comput. 2, 1973): with P = a^3,
+  // E = sum_j P^j (c_3j I + c_3j+1 a + c_3j+2 a^2), c_k = 1/k! (0 beyond m), by Horner's
+  // rule in P; g = sum_j P^j (d_3j v + d_3j+1 a v + d_3j+2 a^2 v), d_k = 1/(k+1)! (0 from
+  // m on). About m / 3 + 2 products where Horner's rule in a takes m.
+  constexpr double kInverseFactorial[20] = {1.0,
+                                            1.0,
+                                            1.0 / 2,
+                                            1.0 / 6,
+                                            1.0 / 24,
+                                            1.0 / 120,
+                                            1.0 / 720,
+                                            1.0 / 5040,
+                                            1.0 / 40320,
+                                            1.0 / 362880,
+                                            1.0 / 3628800,
+                                            1.0 / 39916800,
+                                            1.0 / 479001600,
+                                            1.0 / 6227020800,
+                                            1.0 / 87178291200,
+                                            1.0 / 1307674368000,
+                                            1.0 / 20922789888000,
+                                            1.0 / 355687428096000,
+                                            1.0 / 6402373705728000,
+                                            1.0 / 121645100408832000};
+  auto c = [&](int k) { return k <= m ? kInverseFactorial[k] : 0.0; };
+  auto d = [&](int k) { return k < m ? kInverseFactorial[k + 1] : 0.0; };
+  const M a2 = a * a;
+  const M P = a2 * a;
+  auto block = [&](int j) {
+    M b = c(3 * j + 1) * a + c(3 * j + 2) * a2;
+    b.diagonal().array() += c(3 * j);
+    return b;
+  };
+  const int blocks = m / 3;
+  M T = block(blocks);
+  for (int j = blocks - 1; j >= 0; --j) T = block(j) + P * T;
   V t = V::Zero();
-  const V v = w ? V(*w * scale) : V::Zero();
-  for (int k = m; k >= 1; --k) {
-    const double r = 1.0 / k;
-    if (w) t = r * (a * t + v);
-    T = M::Identity() + r * (a * T);
+  if (w) {
+    const V u0 = *w * scale, u1 = a * u0, u2 = a * u1;
+    auto vector_block = [&](int j) {
+      return V(d(3 * j) * u0 + d(3 * j + 1) * u1 + d(3 * j + 2) * u2);
+    };
+    t = vector_block(blocks);
+    for (int j = blocks - 1; j >= 0; --j) t = vector_block(j) + P * t;
   }
   for (int s = 0; s < squarings; ++s) {
     if (w) t += T * t;
