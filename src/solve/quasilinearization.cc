@@ -436,17 +436,13 @@ class Linearization {
 // max_psi |a - b|_inf / (max_psi |a|_inf + floor), over a's samples (b = 0 if empty).
 double RelativeChange(const PeriodicInterpolant& a, const PeriodicInterpolant& b, double floor) {
   double diff = 0.0, size = 0.0;
-  const auto psi = PeriodicInterpolant::Azimuths(a.samples());
-  Eigen::VectorXd xb;
+  const Eigen::MatrixXd& x = a.sample_matrix();
+  Eigen::MatrixXd xb;  // b at a's sample azimuths, in one product
+  if (!b.empty()) b.EvaluateMany(PeriodicInterpolant::Azimuths(a.samples()), &xb);
   for (int i = 0; i < a.samples(); ++i) {
-    const Eigen::VectorXd x = a.Sample(i);
-    size = std::max(size, x.lpNorm<Eigen::Infinity>());
-    if (b.empty()) {
-      diff = std::max(diff, x.lpNorm<Eigen::Infinity>());
-    } else {
-      b.Evaluate(psi[i], &xb, nullptr);
-      diff = std::max(diff, (x - xb).lpNorm<Eigen::Infinity>());
-    }
+    size = std::max(size, x.col(i).lpNorm<Eigen::Infinity>());
+    diff = std::max(diff, b.empty() ? x.col(i).lpNorm<Eigen::Infinity>()
+                                    : (x.col(i) - xb.col(i)).lpNorm<Eigen::Infinity>());
   }
   return diff / (size + floor);
 }
