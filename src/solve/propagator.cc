@@ -111,8 +111,8 @@ Propagators PropagatorsOfSize(const LinearSamples& Bf, int n, const std::vector<
   const int intervals = static_cast<int>(ends.size()) - 1;
   const double c = std::sqrt(3.0) / 6.0;
   Propagators p;
-  p.E.resize(intervals);
-  if (forced) p.g.resize(intervals);
+  p.E.resize(n, n, intervals);
+  if (forced) p.g.resize(n, 1, intervals);
   std::vector<double> psi;
   Eigen::MatrixXd entries;  // B and f at the Gauss points of one block of intervals
   M A1(n, n), A2(n, n);
@@ -224,10 +224,10 @@ void GaussPoints(int k, int intervals, double* psi1, double* psi2) {
 
 Eigen::MatrixXd Propagators::Monodromy() const {
   ROTORAERO_ASSERT(!E.empty());
-  return WithSize(static_cast<int>(E.front().rows()), [&](auto size) -> Eigen::MatrixXd {
+  return WithSize(static_cast<int>(E[0].rows()), [&](auto size) -> Eigen::MatrixXd {
     constexpr int N = decltype(size)::value;
-    Eigen::Matrix<double, N, N> phi = E.front();
-    for (std::size_t k = 1; k < E.size(); ++k) {
+    Eigen::Matrix<double, N, N> phi = E[0];
+    for (int k = 1; k < E.size(); ++k) {
       if constexpr (N == Eigen::Dynamic)
         phi = E[k] * phi;
       else
@@ -243,7 +243,7 @@ std::vector<Eigen::VectorXd> Propagators::March(const Eigen::VectorXd& q0) const
   WithSize(static_cast<int>(q0.size()), [&](auto size) {
     constexpr int N = decltype(size)::value;
     using V = Eigen::Matrix<double, N, 1>;
-    for (std::size_t k = 0; k < E.size(); ++k) {
+    for (int k = 0; k < E.size(); ++k) {
       V next;
       if constexpr (N == Eigen::Dynamic)
         next = E[k] * q.back();

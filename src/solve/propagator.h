@@ -32,10 +32,27 @@ std::vector<Eigen::MatrixXd> MagnusPropagators(const std::vector<Eigen::MatrixXd
 // The Gauss points of interval k of K over [0, 2 pi).
 void GaussPoints(int k, int intervals, double* psi1, double* psi2);
 
+// `count` matrices of one size side by side in one allocation; [k] is the k-th (a block).
+class MatrixSequence {
+ public:
+  void resize(Eigen::Index rows, Eigen::Index cols, int count) {
+    data_.resize(rows, cols * count);
+    cols_ = cols;
+  }
+  int size() const { return cols_ > 0 ? static_cast<int>(data_.cols() / cols_) : 0; }
+  bool empty() const { return size() == 0; }
+  auto operator[](int k) { return data_.middleCols(k * cols_, cols_); }
+  auto operator[](int k) const { return data_.middleCols(k * cols_, cols_); }
+
+ private:
+  Eigen::MatrixXd data_;
+  Eigen::Index cols_ = 0;
+};
+
 struct Propagators {
-  std::vector<Eigen::MatrixXd> E;  // q(psi_{k+1}) = E_k q(psi_k) + g_k
-  std::vector<Eigen::VectorXd> g;  // empty for a homogeneous problem
-  int intervals() const { return static_cast<int>(E.size()); }
+  MatrixSequence E;  // n x n: q(psi_{k+1}) = E_k q(psi_k) + g_k
+  MatrixSequence g;  // n x 1; empty for a homogeneous problem
+  int intervals() const { return E.size(); }
   // Phi(2 pi) = E_{K-1} ... E_0 (Eq. P3).
   Eigen::MatrixXd Monodromy() const;
   // q(psi_k), k = 0..K (psi_K = 2 pi), from q(0) (Eq. P4).
