@@ -8,13 +8,15 @@
 
 #include "core/constants.h"
 #include "core/error.h"
+#include "solve/small_exponential.h"
 
 namespace rotoraero {
 
 namespace {
 
-// Few-state systems (the rigid flapping blade) use fixed-size work matrices: no
-// allocation and unrolled products per interval. N = Eigen::Dynamic: any size.
+// Few-state systems (the rigid flapping blade) use fixed-size work matrices and the
+// Taylor exponential of solve/small_exponential.h: no allocation and unrolled products
+// per interval. N = Eigen::Dynamic: any size, Eigen's Pade exponential.
 template <int N>
 constexpr int kPlusOne = N == Eigen::Dynamic ? Eigen::Dynamic : N + 1;
 
@@ -109,8 +111,8 @@ Propagators PropagatorsOfSize(const LinearSamples& Bf, int n, const std::vector<
   const int intervals = static_cast<int>(ends.size()) - 1;
   const double c = std::sqrt(3.0) / 6.0;
   Propagators p;
-  p.E.resize(intervals);
-  if (forced) p.g.resize(intervals);
+  p.E.resize(n, n, intervals);
+  if (forced) p.g.resize(n, 1, intervals);
   std::vector<double> psi;
   Eigen::MatrixXd entries;  // B and f at the Gauss points of one block of intervals
   M A1(n, n), A2(n, n);
@@ -143,7 +145,10 @@ Propagators PropagatorsOfSize(const LinearSamples& Bf, int n, const std::vector<
     if (k == 0) d = UsefulBalancing(omega);
     if (d.size() > 0) Similarity(d, &omega, false);
     if (!forced) {
-      exp_omega = omega.exp();
+      if constexpr (N != Eigen::Dynamic)
+        SmallExponential<N>(omega, nullptr, &exp_omega, nullptr);
+      else
+        exp_omega = omega.exp();
       if (d.size() > 0) Similarity(d, &exp_omega, true);
       p.E[k] = exp_omega;
       continue;
@@ -160,11 +165,17 @@ Propagators PropagatorsOfSize(const LinearSamples& Bf, int n, const std::vector<
       const double norm = omega.cwiseAbs().colwise().sum().maxCoeff();
       if (column > norm && norm > 0.0) s = std::exp2(std::ceil(std::log2(column / norm)));
     }
-    augmented.topLeftCorner(n, n) = omega;
-    augmented.topRightCorner(n, 1) = w / s;
-    e = augmented.exp();
-    exp_omega = e.topLeftCorner(n, n);
-    w = e.topRightCorner(n, 1) * s;
+    if constexpr (N != Eigen::Dynamic) {
+      const V scaled = w / s;
+      SmallExponential<N>(omega, &scaled, &exp_omega, &w);
+      w *= s;
+    } else {
+      augmented.topLeftCorner(n, n) = omega;
+      augmented.topRightCorner(n, 1) = w / s;
+      e = augmented.exp();
+      exp_omega = e.topLeftCorner(n, n);
+      w = e.topRightCorner(n, 1) * s;
+    }
     if (d.size() > 0) {
       Similarity(d, &exp_omega, true);
       w.array() /= d.array();
@@ -194,7 +205,10 @@ std::vector<Eigen::MatrixXd> MagnusPropagators(const std::vector<Eigen::MatrixXd
       omega = Magnus(a1, a2, h);
       if (k == 0) d = UsefulBalancing(omega);
       if (d.size() > 0) Similarity(d, &omega, false);
-      exp_omega = omega.exp();
+      if constexpr (decltype(size)::value != Eigen::Dynamic)
+        SmallExponential<decltype(size)::value>(omega, nullptr, &exp_omega, nullptr);
+      else
+        exp_omega = omega.exp();
       if (d.size() > 0) Similarity(d, &exp_omega, true);
       e[k] = exp_omega;
     }
@@ -210,19 +224,36 @@ void GaussPoints(int k, int intervals, double* psi1, double* psi2) {
 
 Eigen::MatrixXd Propagators::Monodromy() const {
   ROTORAERO_ASSERT(!E.empty());
-  Eigen::MatrixXd phi = E.front();
-  for (std::size_t k = 1; k < E.size(); ++k) phi = E[k] * phi;
-  return phi;
+  return WithSize(static_cast<int>(E[0].rows()), [&](auto size) -> Eigen::MatrixXd {
+    constexpr int N = decltype(size)::value;
+    Eigen::Matrix<double, N, N> phi = E[0];
+    for (int k = 1; k < E.size(); ++k) {
+      if constexpr (N == Eigen::Dynamic)
+        phi = E[k] * phi;
+      else
+        phi = Eigen::Map<const Eigen::Matrix<double, N, N>>(E[k].data()) * phi;
+    }
+    return phi;
+  });
 }
 
 std::vector<Eigen::VectorXd> Propagators::March(const Eigen::VectorXd& q0) const {
   std::vector<Eigen::VectorXd> q{q0};
   q.reserve(E.size() + 1);
-  for (std::size_t k = 0; k < E.size(); ++k) {
-    Eigen::VectorXd next = E[k] * q.back();
-    if (!g.empty()) next += g[k];
-    q.push_back(std::move(next));
-  }
+  WithSize(static_cast<int>(q0.size()), [&](auto size) {
+    constexpr int N = decltype(size)::value;
+    using V = Eigen::Matrix<double, N, 1>;
+    for (int k = 0; k < E.size(); ++k) {
+      V next;
+      if constexpr (N == Eigen::Dynamic)
+        next = E[k] * q.back();
+      else
+        next = Eigen::Map<const Eigen::Matrix<double, N, N>>(E[k].data()) *
+               Eigen::Map<const V>(q.back().data());
+      if (!g.empty()) next += g[k];
+      q.emplace_back(std::move(next));
+    }
+  });
   return q;
 }
 
