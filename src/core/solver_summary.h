@@ -26,6 +26,7 @@ enum class TerminationReason {
   kSingularMatrix,      // singular I - Phi(2 pi), or singular trim Jacobian
   kEigensolverFailure,  // the eigen-decomposition of the transition matrix failed
   kNonFinite,           // a residual, Jacobian, right-hand side or Phi(2 pi) not finite
+  kDiverged,            // the iterate is finite but unresolvably far from a solution
 };
 
 // snake_case names, as in the JSON output ("converged", "not_converged", "failed",
@@ -62,6 +63,8 @@ constexpr std::string_view ReasonName(TerminationReason r) {
       return "eigensolver_failure";
     case TerminationReason::kNonFinite:
       return "non_finite";
+    case TerminationReason::kDiverged:
+      return "diverged";
   }
   return "unknown";
 }

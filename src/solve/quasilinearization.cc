@@ -659,7 +659,7 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
     if (linear.unresolved()) {
       SolverSummary diverged;
       diverged.SetFailed(
-          TerminationReason::kNonFinite,
+          TerminationReason::kDiverged,
           fmt::format("the switching functions change sign {} times along q^k, more than the "
                       "{} table samples: the iteration diverges",
                       linear.sign_changes(), stored));

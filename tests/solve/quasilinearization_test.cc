@@ -418,6 +418,7 @@ TEST(QuasilinearizationTest, UnresolvedJumpsFailAtOnce) {
   o.unresolved_jumps_fail = true;
   const QuasilinearizationReport cut = SolvePeriodicResponse(ManySwitches(), o);
   EXPECT_EQ(cut.termination, Termination::kFailed);
+  EXPECT_EQ(cut.reason, TerminationReason::kDiverged);
   ASSERT_EQ(cut.history.size(), 1u);
   EXPECT_EQ(cut.history[0].model_evaluations, 0);
   EXPECT_NE(cut.message.find("change sign 80 times"), std::string::npos) << cut.message;
