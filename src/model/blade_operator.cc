@@ -432,9 +432,9 @@ void BladeOperator::CoefficientJacobian(
   //   dc_g = sum_p L_g^p S_g dz_p + L_g^u du_g + t_g dN_g + L_g^d dd,
   // with the foreshortening's du[c] = (inboard integral) di[c], di[c] the derivative of its
   // integrand's part c, and the tension's dN = -(outboard integral) dP0_x (AddTension's
-  // coefficient t_g of dN: -v', -w', -kA^2 (theta_tw' + phi')). Each part is one product
-  // of G with the stacked L_g^p S_g, and the non-local terms (n x ns) matrices times the
-  // integrals times the stacked rows.
+  // coefficient t_g of dN: -v', -w', -kA^2 (theta_tw' + phi')). The three parts are one
+  // product of G with the stations' L_g^p S_g stacked (rows: stations, columns: parts),
+  // and the non-local terms (n x ns) matrices times the integrals times the stacked rows.
   const int nf = ns * kNumFields;
   Eigen::MatrixXd gt(n, nf);  // G
   for (int g = 0; g < ns; ++g)
