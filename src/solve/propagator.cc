@@ -34,6 +34,16 @@ decltype(auto) WithSize(int n, F&& f) {
   }
 }
 
+// exp(omega): SmallExponential for the fixed few-state sizes, Eigen's Pade otherwise.
+template <class M>
+void Exponential(const M& omega, M* e) {
+  constexpr int N = M::RowsAtCompileTime;
+  if constexpr (N != Eigen::Dynamic)
+    SmallExponential<N>(omega, nullptr, e, nullptr);
+  else
+    *e = omega.exp();
+}
+
 template <class M>
 M Magnus(const M& A1, const M& A2, double h) {
   // Blanes, Casas, Oteo & Ros (2009) Eq. (253).
@@ -145,10 +155,7 @@ Propagators PropagatorsOfSize(const LinearSamples& Bf, int n, const std::vector<
     if (k == 0) d = UsefulBalancing(omega);
     if (d.size() > 0) Similarity(d, &omega, false);
     if (!forced) {
-      if constexpr (N != Eigen::Dynamic)
-        SmallExponential<N>(omega, nullptr, &exp_omega, nullptr);
-      else
-        exp_omega = omega.exp();
+      Exponential(omega, &exp_omega);
       if (d.size() > 0) Similarity(d, &exp_omega, true);
       p.E[k] = exp_omega;
       continue;
@@ -205,10 +212,7 @@ std::vector<Eigen::MatrixXd> MagnusPropagators(const std::vector<Eigen::MatrixXd
       omega = Magnus(a1, a2, h);
       if (k == 0) d = UsefulBalancing(omega);
       if (d.size() > 0) Similarity(d, &omega, false);
-      if constexpr (decltype(size)::value != Eigen::Dynamic)
-        SmallExponential<decltype(size)::value>(omega, nullptr, &exp_omega, nullptr);
-      else
-        exp_omega = omega.exp();
+      Exponential(omega, &exp_omega);
       if (d.size() > 0) Similarity(d, &exp_omega, true);
       e[k] = exp_omega;
     }
