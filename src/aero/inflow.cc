@@ -37,10 +37,16 @@ bool HasSeveralRoots(const Momentum& p) {
   if (p.DG(turn) >= 0.0) return false;
   auto dg = [&p](double l) { return p.DG(l); };
   const double far = -(std::sqrt(0.5 * p.c_t) + p.mu);  // G' > 0 beyond this
-  const RootOptions o{.x_tolerance = 1e-17, .max_iterations = 200};
-  const double local_max = FindRoot(dg, far, turn, o).x;
-  const double local_min = FindRoot(dg, turn, 0.0, o).x;
-  return p.G(local_max) > 0.0 && p.G(local_min) < 0.0;
+  // G' changes sign on both brackets; the extrema to a few ulps of the bracket.
+  const RootOptions o{.x_relative = 4e-16, .max_iterations = 200};
+  const RootResult local_max = FindRoot(dg, far, turn, o), local_min = FindRoot(dg, turn, 0.0, o);
+  if (!local_max.converged() || !local_min.converged()) {
+    throw InputError(
+        "Glauert inflow: the extrema of momentum theory's relation were not found in " +
+        std::to_string(o.max_iterations) + " steps at C_T = " + Num(p.c_t) + ", mu = " + Num(p.mu) +
+        "; cannot tell whether it has several solutions");
+  }
+  return p.G(local_max.x) > 0.0 && p.G(local_min.x) < 0.0;
 }
 
 }  // namespace

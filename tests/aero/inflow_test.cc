@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -91,6 +92,41 @@ TEST(GlauertInflowTest, ReportsVortexRingState) {
   }
   // The same speed with the disk level has one root.
   EXPECT_NO_THROW(GlauertInflow(0.005, 0.01, 0.0));
+}
+
+// The vortex-ring verdict against the roots of lambda + m - C_T / (2 sqrt(mu^2 + lambda^2))
+// counted on a grid (lambda = lambda_i - m, 0 < lambda_i <= C_T / (2 mu)); points whose
+// count differs between two grids (near a double root) are skipped.
+TEST(GlauertInflowTest, SeveralSolutionsWhereAGridCountsSeveralRoots) {
+  auto roots = [](double ct, double mu, double m, int n) {
+    auto g = [&](double l) { return l + m - ct / (2.0 * std::sqrt(mu * mu + l * l)); };
+    const double lo = -m, hi = -m + ct / (2.0 * mu);
+    int count = 0;
+    for (int i = 0; i < n; ++i) {
+      const double a = lo + (hi - lo) * i / n, b = lo + (hi - lo) * (i + 1) / n;
+      if ((g(a) < 0.0) != (g(b) < 0.0)) ++count;
+    }
+    return count;
+  };
+  int several = 0, one = 0;
+  for (double ct : {0.002, 0.005, 0.01})
+    for (double mu = 0.002; mu <= 0.05; mu += 0.004)
+      for (double deg = 50.0; deg <= 89.0; deg += 3.0) {
+        const double alpha = deg * kDegToRad, m = mu * std::tan(alpha);
+        const int count = roots(ct, mu, m, 20000);
+        if (count != roots(ct, mu, m, 40000)) continue;
+        bool vortex_ring = false;
+        try {
+          GlauertInflow(ct, mu, alpha);
+        } catch (const InputError& e) {
+          vortex_ring = std::string(e.what()).find("vortex-ring") != std::string::npos;
+          EXPECT_TRUE(vortex_ring) << e.what();
+        }
+        EXPECT_EQ(vortex_ring, count > 1) << "C_T " << ct << ", mu " << mu << ", " << deg << " deg";
+        ++(count > 1 ? several : one);
+      }
+  EXPECT_GT(several, 10);
+  EXPECT_GT(one, 10);
 }
 
 }  // namespace
