@@ -124,46 +124,62 @@ std::vector<Jet<T>> Foreshortening(const Mesh& mesh,
   return u;
 }
 
-// Section aerodynamic kinematics at station g from its pitch `theta` and frame `fr`
-// (computed once per station by BladeOperator::Coefficients); `inflow` as there.
+// The air velocity relative to the section at station g, hub axes, with its psi-derivative:
+// (vx, vx', vy, vy', vz, vz'), from the jets of the foreshortening u and of v and w; `inflow`
+// as in BladeOperator::Coefficients. Affine in u, v, w and the inflow states
+// (BladeOperator::CoefficientJacobian).
 template <class T>
-SectionKinematics<T> AeroKinematicsOf(const Mesh& mesh, double psi, const OperatingPoint& op, int g,
-                                      const std::array<Jet<T>, kNumFields>& f, const Jet<T>& u,
-                                      const Jet<T>& theta, const Frame<T>& fr,
-                                      const std::array<T, 3>* inflow) {
+using AirVelocity = std::array<T, 6>;
+
+template <class T>
+AirVelocity<T> AirVelocityOf(const Mesh& mesh, double psi, const OperatingPoint& op, int g,
+                             const Jet<T>& u, const Jet<T>& v, const Jet<T>& w,
+                             const std::array<T, 3>* inflow) {
   const auto& st = mesh.stations()[g];
   const double cbt = std::cos(mesh.precone()), sbt = std::sin(mesh.precone());
   const double e = mesh.root_offset();
   // Elastic-axis position in hub axes and its rate.
   Jet<T> px = u;
   px.v = px.v + st.x;
-  Jet<T> rx = cbt * px - sbt * f[kW];
+  Jet<T> rx = cbt * px - sbt * w;
   rx.v = rx.v + e;
-  const Jet<T>& ry = f[kV];
-  Jet<T> rz = sbt * px + cbt * f[kW];
-  // Air velocity relative to the section, hub axes, with its psi-derivative:
-  // wind W = (mu cos psi, -mu sin psi, -lambda(r, psi)), section velocity r' + Z x r,
+  const Jet<T>& ry = v;
+  Jet<T> rz = sbt * px + cbt * w;
+  // Wind W = (mu cos psi, -mu sin psi, -lambda(r, psi)), section velocity r' + Z x r,
   // with lambda(r, psi) of docs/theory.md Eq. (I1) at the undeformed radius.
   const double cp = std::cos(psi), sp = std::sin(psi);
   const double r_disc = e + cbt * st.x;
-  Jet<T> vx, vy, vz;
-  vx.v = op.mu * cp - (rx.d - ry.v);
-  vx.d = -op.mu * sp - (rx.dd - ry.d);
-  vy.v = -op.mu * sp - (ry.d + rx.v);
-  vy.d = -op.mu * cp - (ry.dd + rx.d);
-  vz.v = T(-op.lambda) - rz.d;
-  vz.d = -rz.dd;
+  AirVelocity<T> a;
+  a[0] = op.mu * cp - (rx.d - ry.v);
+  a[1] = -op.mu * sp - (rx.dd - ry.d);
+  a[2] = -op.mu * sp - (ry.d + rx.v);
+  a[3] = -op.mu * cp - (ry.dd + rx.d);
+  a[4] = T(-op.lambda) - rz.d;
+  a[5] = -rz.dd;
   if (op.lambda_c != 0.0 || op.lambda_s != 0.0) {
     // The explicit psi dependence of the inflow enters u_P' (Eq. (I1)).
-    vz.v = vz.v - r_disc * (op.lambda_c * cp + op.lambda_s * sp);
-    vz.d = vz.d - r_disc * (op.lambda_s * cp - op.lambda_c * sp);
+    a[4] = a[4] - r_disc * (op.lambda_c * cp + op.lambda_s * sp);
+    a[5] = a[5] - r_disc * (op.lambda_s * cp - op.lambda_c * sp);
   }
   if (inflow) {
     // Inflow states (Eq. (I6)); their own rate is left out of u_P' (docs/theory.md).
     const std::array<T, 3>& d = *inflow;
-    vz.v = vz.v - (d[0] + r_disc * (d[1] * cp + d[2] * sp));
-    vz.d = vz.d - r_disc * (d[2] * cp - d[1] * sp);
+    a[4] = a[4] - (d[0] + r_disc * (d[1] * cp + d[2] * sp));
+    a[5] = a[5] - r_disc * (d[2] * cp - d[1] * sp);
   }
+  return a;
+}
+
+// Section aerodynamic kinematics at station g from the air velocity `air` (AirVelocityOf),
+// its pitch `theta`, the jet of v' and its frame `fr` (computed once per station by
+// BladeOperator::Coefficients).
+template <class T>
+SectionKinematics<T> AeroKinematicsOf(const Mesh& mesh, int g, const AirVelocity<T>& air,
+                                      const Jet<T>& theta, const Jet<T>& v1, const Frame<T>& fr) {
+  const auto& st = mesh.stations()[g];
+  const double cbt = std::cos(mesh.precone()), sbt = std::sin(mesh.precone());
+  const double r_disc = mesh.root_offset() + cbt * st.x;
+  const Jet<T> vx{air[0], air[1]}, vy{air[2], air[3]}, vz{air[4], air[5]};
   // To blade axes.
   Jet<T> bx = cbt * vx + sbt * vz, by = vy, bz = -sbt * vx + cbt * vz;
   // Only the value and first derivative of these products are used (the operations of
@@ -181,25 +197,61 @@ SectionKinematics<T> AeroKinematicsOf(const Mesh& mesh, double psi, const Operat
   k.u_T = ut.v;
   k.u_P = up.v;
   k.u_P_dot = up.d;
-  Jet<T> spin = SectionSpin(theta, f[kV1], fr, cbt, sbt);
+  Jet<T> spin = SectionSpin(theta, v1, fr, cbt, sbt);
   k.pitch_rate = spin.v;
   k.pitch_accel = spin.d;
   k.r = r_disc;
   return k;
 }
 
+// The inertial acceleration of station g's elastic-axis point (Acceleration) from the jets
+// of its foreshortening u and of v and w: affine in them.
+template <class T>
+std::array<T, 3> PointAcceleration(const Mesh& mesh, int g, const Jet<T>& u, const Jet<T>& v,
+                                   const Jet<T>& w) {
+  Vec3<T> rho0 = {u, v, w};
+  rho0[0].v = rho0[0].v + mesh.stations()[g].x;
+  return Acceleration(rho0, mesh.root_offset(), std::cos(mesh.precone()), std::sin(mesh.precone()));
+}
+
+bool Aerodynamic(const OperatorTerms& terms, const SectionModel* aero, double air_density) {
+  return terms.aerodynamic && aero && air_density > 0.0;
+}
+
+// The elastic terms of a station, from its pitch theta + phi, w', v'', w'' and phi' (values).
+template <class T>
+void AddElastic(const StationProperties& st, const T& theta, const T& w1, const T& v2, const T& w2,
+                const T& phi1, std::array<T, kNumFields>* coeffs) {
+  using std::cos;
+  using std::sin;
+  auto& c = *coeffs;
+  const T s = sin(theta), co = cos(theta);
+  const T sw1 = sin(w1);
+  T k1 = w2 * co - v2 * s;                // flapwise curvature (EI_flap)
+  T k2 = v2 * co + w2 * s;                // chordwise curvature (EI_lag)
+  T kx = ElasticTwistRate(phi1, v2, w1);  // Eq. (S3)
+  T m1 = st.EI_flap * k1, m2 = st.EI_lag * k2, mx = st.GJ * kx;
+  // d kappa_x = dphi' + sin w' dv'' + v'' cos w' dw'.
+  c[kV2] = c[kV2] - (-(m1 * s) + m2 * co) - mx * sw1;
+  c[kW2] = c[kW2] - (m1 * co + m2 * s);
+  c[kW1] = c[kW1] - mx * v2 * cos(w1);
+  c[kPhi1] = c[kPhi1] - mx;
+  c[kPhi] = c[kPhi] + (st.EI_flap - st.EI_lag) * k1 * k2;
+}
+
 // The terms of station g (BladeOperator::Coefficients without the tension): its
 // virtual-work coefficients `c`, its axial line load P0_x `p0x` (inertial minus applied)
 // and, if `disc` is non-null, its contributions w_g F_z, w_g r F_z cos psi, w_g r F_z sin psi
-// to the disc loads. Everything here depends on the station's own fields, its
-// foreshortening `u` and the inflow states only (BladeOperator::CoefficientJacobian).
+// to the disc loads. Everything here depends on the station's own fields (v, w, u and the
+// inflow states through the acceleration `a0`, PointAcceleration, used with the inertia,
+// and the air velocity `air`, AirVelocityOf, used with the air) only
+// (BladeOperator::CoefficientJacobian).
 template <class T>
 void StationTerms(const Mesh& mesh, const SectionModel* aero, double air_density, double psi,
                   const OperatingPoint& op, int g, const std::array<Jet<T>, kNumFields>& f,
-                  const Jet<T>& u, const OperatorTerms& terms, const std::array<T, 3>* inflow,
+                  const std::array<T, 3>& a0, const AirVelocity<T>& air, const OperatorTerms& terms,
                   std::array<T, kNumFields>* coeffs, T* p0x, std::array<T, 3>* disc) {
   const double cbt = std::cos(mesh.precone()), sbt = std::sin(mesh.precone());
-  const double e = mesh.root_offset();
   const auto& st = mesh.stations()[g];
   auto& c = *coeffs;
   c.fill(T(0.0));
@@ -208,9 +260,6 @@ void StationTerms(const Mesh& mesh, const SectionModel* aero, double air_density
   Frame<T> fr = SectionFrame(f[kV1], f[kW1], theta);
   std::array<T, 3> P0 = {T(0.0), T(0.0), T(0.0)}, Pe = P0, Pz = P0;
   if (terms.inertia) {
-    Vec3<T> rho0 = {u, f[kV], f[kW]};
-    rho0[0].v = rho0[0].v + st.x;
-    auto a0 = Acceleration(rho0, e, cbt, sbt);
     auto ae = Acceleration(fr.e_eta, 0.0, cbt, sbt);
     auto az = Acceleration(fr.e_zeta, 0.0, cbt, sbt);
     const double m = st.mass;
@@ -220,9 +269,9 @@ void StationTerms(const Mesh& mesh, const SectionModel* aero, double air_density
       Pz[i] = (m * st.km1_sq) * az[i];
     }
   }
-  if (terms.aerodynamic && aero && air_density > 0.0) {
+  if (Aerodynamic(terms, aero, air_density)) {
     PhaseScope aero_phase(Phase::kAerodynamic);
-    SectionKinematics<T> k = AeroKinematicsOf(mesh, psi, op, g, f, u, theta, fr, inflow);
+    SectionKinematics<T> k = AeroKinematicsOf(mesh, g, air, theta, f[kV1], fr);
     SectionLoads<T> l = aero->Loads(k, {mesh.chord(), st.x_A}, air_density);
     for (int i = 0; i < 3; ++i)
       P0[i] = P0[i] - (l.f_xi * fr.e_xi[i].v + l.f_eta * fr.e_eta[i].v + l.f_zeta * fr.e_zeta[i].v);
@@ -245,25 +294,7 @@ void StationTerms(const Mesh& mesh, const SectionModel* aero, double air_density
   c[kV1] = c[kV1] - (Dot3(Pe, fr.deta_da) + Dot3(Pz, fr.dzeta_da));
   c[kW1] = c[kW1] - (Dot3(Pe, fr.deta_db) + Dot3(Pz, fr.dzeta_db));
   c[kPhi] = c[kPhi] - (Dot3(Pe, ez) - Dot3(Pz, ee));
-
-  if (terms.elastic) {
-    using std::cos;
-    using std::sin;
-    const T s = sin(theta.v), co = cos(theta.v);
-    const T& v2 = f[kV2].v;
-    const T& w2 = f[kW2].v;
-    const T sw1 = sin(f[kW1].v);
-    T k1 = w2 * co - v2 * s;                            // flapwise curvature (EI_flap)
-    T k2 = v2 * co + w2 * s;                            // chordwise curvature (EI_lag)
-    T kx = ElasticTwistRate(f[kPhi1].v, v2, f[kW1].v);  // Eq. (S3)
-    T m1 = st.EI_flap * k1, m2 = st.EI_lag * k2, mx = st.GJ * kx;
-    // d kappa_x = dphi' + sin w' dv'' + v'' cos w' dw'.
-    c[kV2] = c[kV2] - (-(m1 * s) + m2 * co) - mx * sw1;
-    c[kW2] = c[kW2] - (m1 * co + m2 * s);
-    c[kW1] = c[kW1] - mx * v2 * cos(f[kW1].v);
-    c[kPhi1] = c[kPhi1] - mx;
-    c[kPhi] = c[kPhi] + (st.EI_flap - st.EI_lag) * k1 * k2;
-  }
+  if (terms.elastic) AddElastic(st, theta.v, f[kW1].v, f[kV2].v, f[kW2].v, f[kPhi1].v, &c);
 }
 
 // Tension N(x_g) = -int_{x_g}^L P0_x at every station from the stations' axial line loads.
@@ -303,8 +334,23 @@ constexpr std::array<LocalInput, kNumLocalInputs> kLocalInputs = {
      {kW1, 1},     {kW1, 2},          {kPhi, 0},         {kPhi, 1},        {kPhi, 2},
      {kV2, 0},     {kW2, 0},          {kPhi1, 0},        {kLocalU, 0},     {kLocalU, 1},
      {kLocalU, 2}, {kLocalInflow, 0}, {kLocalInflow, 1}, {kLocalInflow, 2}}};
-constexpr int kLocalIndexV1 = 6, kLocalIndexW1 = 9, kLocalIndexPhi1 = 17, kLocalIndexU = 18,
+constexpr int kLocalIndexV = 0, kLocalIndexW = 3, kLocalIndexV1 = 6, kLocalIndexW1 = 9,
+              kLocalIndexPhi = 12, kLocalIndexV2 = 15, kLocalIndexPhi1 = 17, kLocalIndexU = 18,
               kLocalIndexInflow = 21;
+static_assert(kLocalInputs[kLocalIndexV].field == kV && kLocalInputs[kLocalIndexW].field == kW &&
+              kLocalInputs[kLocalIndexV1].field == kV1 &&
+              kLocalInputs[kLocalIndexW1].field == kW1 &&
+              kLocalInputs[kLocalIndexPhi].field == kPhi &&
+              kLocalInputs[kLocalIndexV2].field == kV2 && kLocalInputs[16].field == kW2 &&
+              kLocalInputs[kLocalIndexPhi1].field == kPhi1 &&
+              kLocalInputs[kLocalIndexU].field == kLocalU &&
+              kLocalInputs[kLocalIndexInflow].field == kLocalInflow);
+// The station-local AD's inputs: the jets of v', w' and phi (kLocalInputs from
+// kLocalIndexV1), then the air velocity (AirVelocity).
+constexpr int kNumFrameSeeds = 9, kNumSeeds = kNumFrameSeeds + 6;
+// Forward AD of the affine maps from the jets of u, v, w and the inflow states.
+constexpr int kNumAffine = 12;
+using AffineAd = Eigen::AutoDiffScalar<Eigen::Matrix<double, kNumAffine, 1>>;
 
 template <class T>
 T& JetPart(Jet<T>& j, int part) {
@@ -327,8 +373,8 @@ SectionKinematics<T> BladeOperator::AeroKinematics(double psi, const OperatingPo
                                                    const Jet<T>& u,
                                                    const std::array<T, 3>* inflow) const {
   const Jet<T> theta = Pitch(psi, op, mesh_.stations()[g].twist, f[kPhi]);
-  return AeroKinematicsOf(mesh_, psi, op, g, f, u, theta, SectionFrame(f[kV1], f[kW1], theta),
-                          inflow);
+  return AeroKinematicsOf(mesh_, g, AirVelocityOf(mesh_, psi, op, g, u, f[kV], f[kW], inflow),
+                          theta, f[kV1], SectionFrame(f[kV1], f[kW1], theta));
 }
 
 template <class T>
@@ -347,10 +393,17 @@ void BladeOperator::Coefficients(double psi, const OperatingPoint& op,
   if (terms.inertia || terms.aerodynamic) u = Foreshortening(mesh_, fields);
 
   std::vector<T> p0x(ns);
-  std::array<T, 3> disc;
+  std::array<T, 3> disc, a0;
+  AirVelocity<T> air;
+  a0.fill(T(0.0));
+  air.fill(T(0.0));
+  const bool aerodynamic = Aerodynamic(terms, aero_.get(), air_density_);
   for (int g = 0; g < ns; ++g) {
-    StationTerms(mesh_, aero_.get(), air_density_, psi, op, g, fields[g], u[g], terms, inflow,
-                 &(*coeffs)[g], &p0x[g], disc_loads ? &disc : nullptr);
+    const auto& f = fields[g];
+    if (terms.inertia) a0 = PointAcceleration(mesh_, g, u[g], f[kV], f[kW]);
+    if (aerodynamic) air = AirVelocityOf(mesh_, psi, op, g, u[g], f[kV], f[kW], inflow);
+    StationTerms(mesh_, aero_.get(), air_density_, psi, op, g, f, a0, air, terms, &(*coeffs)[g],
+                 &p0x[g], disc_loads ? &disc : nullptr);
     if (disc_loads)
       for (int i = 0; i < 3; ++i) (*disc_loads)[i] = (*disc_loads)[i] + disc[i];
   }
@@ -368,53 +421,137 @@ void BladeOperator::CoefficientJacobian(
   const int ns = mesh_.num_stations();
   const int n = static_cast<int>(s.cols());
   const int nz = 3 * n + (inflow ? 3 : 0);
-  const int nloc = inflow ? kNumLocalInputs : kLocalIndexInflow;
   constexpr int kRowP0x = kNumFields, kRowDisc = kNumFields + 1, kRows = kNumFields + 4;
   const bool foreshortening = terms.inertia || terms.aerodynamic;
   std::vector<Jet<double>> u(ns);
   if (foreshortening) u = Foreshortening(mesh_, fields);
 
-  // Local derivatives: rows c_0 .. c_7, P0_x, the disc loads; columns kLocalInputs.
+  // Local derivatives: rows c_0 .. c_7, P0_x, the disc loads; columns kLocalInputs. The
+  // jets of v', w' and phi enter nonlinearly (the section frame, the pitch): forward AD in
+  // them and in the air velocity, kNumSeeds inputs, two passes. The other inputs in closed
+  // form: u, v, w and the inflow states enter only through the air velocity and the
+  // acceleration a0, both affine in them (their derivatives by AD of AirVelocityOf and
+  // PointAcceleration), and a0 only linearly in P0 and Pe. The elastic terms (AddElastic,
+  // the only ones in v'', w'' and phi') by AD of their own five inputs.
   using Local = Eigen::Matrix<double, kRows, kNumLocalInputs>;
   std::vector<Local> local(ns, Local::Zero());
   coeffs->resize(ns);
   std::vector<double> p0x(ns);
   if (disc_loads) disc_loads->fill(0.0);
+  const bool aerodynamic = Aerodynamic(terms, aero_.get(), air_density_);
+  OperatorTerms station_terms = terms;
+  station_terms.elastic = false;
+  // d a0 / d(u, v, w), columns the jet parts (AffineAd's inputs 0-8); the same at every
+  // station.
+  Eigen::Matrix<double, 3, 9> da0 = Eigen::Matrix<double, 3, 9>::Zero();
+  if (terms.inertia) {
+    std::array<Jet<AffineAd>, 3> x;
+    for (int f = 0; f < 3; ++f)
+      for (int p = 0; p < 3; ++p) JetPart(x[f], p) = AffineAd(0.0, kNumAffine, 3 * f + p);
+    const std::array<AffineAd, 3> a = PointAcceleration(mesh_, 0, x[0], x[1], x[2]);
+    for (int i = 0; i < 3; ++i) da0.row(i) = a[i].derivatives().head<9>().transpose();
+  }
   std::array<Jet<Ad>, kNumFields> fa;
-  Jet<Ad> ua;
-  std::array<Ad, 3> da, disc;
-  std::array<Ad, kNumFields> ca;
+  std::array<Ad, 3> a0a, disc;
+  AirVelocity<Ad> aira;
+  std::array<Ad, kNumFields> ca, ce;
   Ad pa;
+  Eigen::Matrix<double, kRows, kNumSeeds> lseed;
+  Eigen::Matrix<double, kRows, kNumAffine> lz;
+  Eigen::Matrix<double, kRows, 3> la = Eigen::Matrix<double, kRows, 3>::Zero();
+  Eigen::Matrix<double, 6, kNumAffine> dair;
+  const AdVector zero = AdVector::Zero();
   for (int g = 0; g < ns; ++g) {
-    for (int k0 = 0; k0 < nloc; k0 += kAdChunk) {
-      const int nk = std::min(kAdChunk, nloc - k0);
-      for (int f = 0; f < kNumFields; ++f)
+    const auto& f = fields[g];
+    const auto& st = mesh_.stations()[g];
+    std::array<double, 3> a0 = {0.0, 0.0, 0.0};
+    if (terms.inertia) a0 = PointAcceleration(mesh_, g, u[g], f[kV], f[kW]);
+    AirVelocity<double> air;
+    air.fill(0.0);
+    if (aerodynamic) {
+      std::array<Jet<AffineAd>, 3> x;
+      const Jet<double>* jets[3] = {&u[g], &f[kV], &f[kW]};
+      for (int j = 0; j < 3; ++j)
         for (int p = 0; p < 3; ++p)
-          JetPart(fa[f], p) = Ad(JetPart(fields[g][f], p), AdVector::Zero());
-      for (int p = 0; p < 3; ++p) JetPart(ua, p) = Ad(JetPart(u[g], p), AdVector::Zero());
+          JetPart(x[j], p) = AffineAd(JetPart(*jets[j], p), kNumAffine, 3 * j + p);
+      std::array<AffineAd, 3> d;
       if (inflow)
-        for (int i = 0; i < 3; ++i) da[i] = Ad((*inflow)[i], AdVector::Zero());
+        for (int i = 0; i < 3; ++i) d[i] = AffineAd((*inflow)[i], kNumAffine, 9 + i);
+      const AirVelocity<AffineAd> a =
+          AirVelocityOf(mesh_, psi, op, g, x[0], x[1], x[2], inflow ? &d : nullptr);
+      for (int i = 0; i < 6; ++i) {
+        air[i] = a[i].value();
+        dair.row(i) = a[i].derivatives().transpose();
+      }
+    }
+    lseed.setZero();
+    for (int k0 = 0; k0 < kNumSeeds; k0 += kAdChunk) {
+      const int nk = std::min(kAdChunk, kNumSeeds - k0);
+      for (int h = 0; h < kNumFields; ++h)
+        for (int p = 0; p < 3; ++p) JetPart(fa[h], p) = Ad(JetPart(f[h], p), zero);
+      for (int i = 0; i < 3; ++i) a0a[i] = Ad(a0[i], zero);
+      for (int i = 0; i < 6; ++i) aira[i] = Ad(air[i], zero);
       for (int i = 0; i < nk; ++i) {
-        const LocalInput in = kLocalInputs[k0 + i];
-        Ad& x = in.field == kLocalInflow ? da[in.part]
-                : in.field == kLocalU    ? JetPart(ua, in.part)
-                                         : JetPart(fa[in.field], in.part);
+        const int k = k0 + i;
+        const LocalInput in = kLocalInputs[kLocalIndexV1 + std::min(k, kNumFrameSeeds - 1)];
+        Ad& x = k < kNumFrameSeeds ? JetPart(fa[in.field], in.part) : aira[k - kNumFrameSeeds];
         x.derivatives()(i) = 1.0;
       }
-      StationTerms(mesh_, aero_.get(), air_density_, psi, op, g, fa, ua, terms,
-                   inflow ? &da : nullptr, &ca, &pa, disc_loads ? &disc : nullptr);
+      StationTerms(mesh_, aero_.get(), air_density_, psi, op, g, fa, a0a, aira, station_terms, &ca,
+                   &pa, disc_loads ? &disc : nullptr);
       for (int r = 0; r < kNumFields; ++r)
-        local[g].block(r, k0, 1, nk) = ca[r].derivatives().head(nk).transpose();
-      local[g].block(kRowP0x, k0, 1, nk) = pa.derivatives().head(nk).transpose();
+        lseed.block(r, k0, 1, nk) = ca[r].derivatives().head(nk).transpose();
+      lseed.block(kRowP0x, k0, 1, nk) = pa.derivatives().head(nk).transpose();
       if (disc_loads)
         for (int i = 0; i < 3; ++i)
-          local[g].block(kRowDisc + i, k0, 1, nk) = disc[i].derivatives().head(nk).transpose();
+          lseed.block(kRowDisc + i, k0, 1, nk) = disc[i].derivatives().head(nk).transpose();
     }
     // The values, the same in every pass.
     for (int r = 0; r < kNumFields; ++r) (*coeffs)[g][r] = ca[r].value();
     p0x[g] = pa.value();
     if (disc_loads)
       for (int i = 0; i < 3; ++i) (*disc_loads)[i] = (*disc_loads)[i] + disc[i].value();
+
+    Local& l = local[g];
+    l.middleCols<kNumFrameSeeds>(kLocalIndexV1) = lseed.leftCols<kNumFrameSeeds>();
+    // u, v, w and the inflow states (lz's columns: AffineAd's inputs).
+    lz.setZero();
+    // (Small products: lazyProduct keeps them off Eigen's blocked GEMM.)
+    if (aerodynamic) lz.noalias() = lseed.rightCols<6>().lazyProduct(dair);
+    const Jet<double> theta = Pitch(psi, op, st.twist, f[kPhi]);
+    if (terms.inertia) {
+      // P0 = m a0 + ..., Pe = m e_g a0 + ... in StationTerms.
+      const Frame<double> fr = SectionFrame(f[kV1], f[kW1], theta);
+      const double m = st.mass, me = m * st.e_g;
+      la(kRowP0x, 0) = m;
+      la(kV, 1) = -m;
+      la(kW, 2) = -m;
+      for (int i = 0; i < 3; ++i) {
+        la(kV1, i) = -me * fr.deta_da[i];
+        la(kW1, i) = -me * fr.deta_db[i];
+        la(kPhi, i) = -me * fr.e_zeta[i].v;
+      }
+      lz.leftCols<9>().noalias() += la.lazyProduct(da0);
+    }
+    l.middleCols<3>(kLocalIndexU) = lz.leftCols<3>();
+    l.middleCols<3>(kLocalIndexV) = lz.middleCols<3>(3);
+    l.middleCols<3>(kLocalIndexW) = lz.middleCols<3>(6);
+    if (inflow) l.middleCols<3>(kLocalIndexInflow) = lz.rightCols<3>();
+    if (terms.elastic) {
+      // Inputs theta (= pitch + phi), w', v'', w'', phi'. The values are StationTerms': the
+      // coefficients' other terms plus (0 - x) or (0 + x) are those minus or plus x.
+      ce.fill(Ad(0.0, zero));
+      AddElastic(st, Ad(theta.v, AdVector::Unit(0)), Ad(f[kW1].v, AdVector::Unit(1)),
+                 Ad(f[kV2].v, AdVector::Unit(2)), Ad(f[kW2].v, AdVector::Unit(3)),
+                 Ad(f[kPhi1].v, AdVector::Unit(4)), &ce);
+      for (int r = 0; r < kNumFields; ++r) {
+        (*coeffs)[g][r] = (*coeffs)[g][r] + ce[r].value();
+        const AdVector& dr = ce[r].derivatives();
+        l(r, kLocalIndexPhi) += dr(0);
+        l(r, kLocalIndexW1) += dr(1);
+        l.block<1, 3>(r, kLocalIndexV2) = dr.segment<3>(2).transpose();
+      }
+    }
   }
   const std::vector<double> tension = Tension(mesh_, p0x);
   for (int g = 0; g < ns; ++g) {

@@ -92,7 +92,8 @@ class BladeOperator {
   // S_g, the rows g * kNumFields .. of `s`, maps y to the fields at station g (and y', y''
   // to their rates); `fields` are the jets of those fields. Each station's terms depend only
   // on kNumLocalInputs local inputs (its fields' jets, its foreshortening's jet, the inflow
-  // states): they are differentiated by forward AD in those inputs, and the chain rule
+  // states): they are differentiated in those inputs (forward AD in the jets of v', w', phi
+  // and the air velocity, two passes; the others in closed form), and the chain rule
   // through S_g, the foreshortening (an inboard integral) and the tension (an outboard
   // integral) gives the Jacobians.
   void CoefficientJacobian(double psi, const OperatingPoint& op,

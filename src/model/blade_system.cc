@@ -15,12 +15,14 @@ namespace {
 
 // Forward AD through the whole operator (BladeOperator::Coefficients) costs one pass per
 // kAdChunk of the 3n (3n + 3 with inflow) inputs; the station-local AD
-// (BladeOperator::CoefficientJacobian) three passes per station and the chain rule. One
-// Jacobian (bench/blade_system_bench, CPU medians of 3, session 11): 6 modes (3 passes)
-// 141 us whole against 154-159 us local; 12 modes (5 passes) 247 us whole, 188-192 us
-// local; nodal (30 dofs, 12 passes) 556-710 us whole (session 9), 360-367 us local. The
-// station-local AD serves from 4 passes (bases of 10 modes and more, the nodal model).
-constexpr int kStationLocalPasses = 4;
+// (BladeOperator::CoefficientJacobian) two passes per station and the chain rule. One
+// Jacobian (bench/blade_system_bench, each route forced, CPU medians of 5, two rounds,
+// load 3.7-4.9, session 12): 4 modes (2 passes) 95-101 us whole against 123 us local;
+// 6 modes (3 passes) 144-153 against 133-137 us; 8 modes (3 passes) 149-159 against
+// 143 us; 10 modes (4 passes) 203-217 against 159 us; 12 modes (5 passes) 252-263
+// against 168 us. The station-local AD serves from 3 passes (bases of 6 modes and more,
+// 5 with the inflow states, the nodal model).
+constexpr int kStationLocalPasses = 3;
 bool StationLocal(int inputs) { return (inputs + kAdChunk - 1) / kAdChunk >= kStationLocalPasses; }
 
 // Q = sum_g w_g S_g^T c_g (Q = g c), its Jacobian `dforces` with respect to

@@ -172,10 +172,10 @@ TEST(BladeSystemJacobianTest, StationLocalAdIsTheWholeOperatorAd) {
   table.model = SectionModelType::kTable;
   table.table = std::make_shared<const AirfoilTable>(
       ReadC81File(std::string(ROTORAERO_SOURCE_DIR) + "/cases/airfoils/naca0012.c81"));
-  // 6 modes: BladeSystem takes the whole-operator AD; 14 modes (like the default 12) and
-  // nodal: the station-local.
+  // 4 modes: BladeSystem takes the whole-operator AD (also with the inflow states); 14
+  // modes (like the default 12) and nodal: the station-local.
   const std::vector<std::pair<Coordinates, int>> bases = {
-      {Coordinates::kModal, 6}, {Coordinates::kModal, 14}, {Coordinates::kNodal, 6}};
+      {Coordinates::kModal, 4}, {Coordinates::kModal, 14}, {Coordinates::kNodal, 6}};
   for (const auto& [coordinates, modes] : bases)
     for (const AeroOptions& aero : {AeroOptions{}, table}) {
       const auto sys = MakeBlade(s, coordinates, modes, aero);
@@ -226,6 +226,47 @@ TEST(BladeSystemJacobianTest, StationLocalAdIsTheWholeOperatorAd) {
           }
         }
       }
+      // Each term alone (the station-local AD takes the inputs other than the jets of v',
+      // w', phi in closed form, term by term), with and without the inflow states.
+      {
+        const double psi = 1.1;
+        Eigen::VectorXd y(n), yd(n), ydd(n);
+        for (int i = 0; i < n; ++i) {
+          y(i) = a * std::cos(0.9 * i + psi);
+          yd(i) = a * std::sin(1.7 * i - psi);
+          ydd(i) = a * std::cos(0.4 * i + 0.3);
+        }
+        const Eigen::Vector3d d(-0.006, 0.003, 0.008);
+        for (const OperatorTerms terms :
+             {OperatorTerms{.inertia = true, .elastic = false, .aerodynamic = false},
+              OperatorTerms{.inertia = false, .elastic = true, .aerodynamic = false},
+              OperatorTerms{.inertia = false, .elastic = false, .aerodynamic = true}})
+          for (const Eigen::Vector3d* di : {static_cast<const Eigen::Vector3d*>(nullptr), &d}) {
+            SCOPED_TRACE(std::string(terms.inertia   ? "inertia"
+                                     : terms.elastic ? "elastic"
+                                                     : "air") +
+                         (di ? ", inflow states" : ""));
+            const Reference ref = WholeOperatorAd(*sys, psi, y, yd, ydd, di, terms);
+            const Reference loc = StationLocalAd(*sys, psi, y, yd, ydd, di, terms);
+            EXPECT_EQ(loc.R, ref.R);
+            for (int p = 0; p < (di ? 4 : 3); ++p) {
+              const int nc = p < 3 ? n : 3;
+              // Parts that vanish identically (e.g. the elastic terms' in y'') vanish in both.
+              if (ref.J.block(0, p * n, n, nc).isZero(0.0)) {
+                EXPECT_TRUE(loc.J.block(0, p * n, n, nc).isZero(0.0)) << "part " << p;
+              } else {
+                EXPECT_LT(BlockError(loc.J, ref.J, 0, n, p * n, nc), 1e-13) << "part " << p;
+              }
+              if (di && terms.aerodynamic) {
+                EXPECT_LT(BlockError(loc.J, ref.J, n, 3, p * n, nc), 1e-13) << "D, part " << p;
+              }
+            }
+            if (di && terms.aerodynamic) {
+              EXPECT_EQ(loc.D, ref.D);
+            }
+          }
+      }
+
       // The structural mass M0 (inertia only, about the undeformed blade at psi = 0).
       const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
       const Reference m = WholeOperatorAd(
