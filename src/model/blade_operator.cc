@@ -594,16 +594,16 @@ void BladeOperator::CoefficientJacobian(
   }
   const Eigen::MatrixXd to = ht * out;  // n x ns
   Eigen::Matrix<double, kRows, kNumFields> lp;
-  Eigen::Matrix<double, kRows, Eigen::Dynamic> lsg(kRows, n);
   for (int g = 0; g < ns; ++g)
     for (int p = 0; p < 3; ++p) {
       lp.setZero();
       for (int j = 0; j < kLocalIndexU; ++j)
         if (kLocalInputs[j].part == p) lp.col(kLocalInputs[j].field) = local[g].col(j);
-      lsg.noalias() = lp.lazyProduct(s.middleRows(g * kNumFields, kNumFields));
-      ls.block(g * kNumFields, p * n, kNumFields, n) = lsg.topRows<kNumFields>();
-      ap.block(g, p * n, 1, n) = lsg.row(kRowP0x);
-      if (ddisc) ddisc->middleCols(p * n, n) += lsg.bottomRows<3>();
+      const auto sg = s.middleRows(g * kNumFields, kNumFields);
+      ls.block(g * kNumFields, p * n, kNumFields, n).noalias() =
+          lp.topRows<kNumFields>().lazyProduct(sg);
+      ap.block(g, p * n, 1, n).noalias() = lp.row(kRowP0x).lazyProduct(sg);
+      if (ddisc) ddisc->middleCols(p * n, n).noalias() += lp.bottomRows<3>().lazyProduct(sg);
     }
   // dq = ... + ht dN, dN = -out (ap dz + sum_c diag(L^u_P0x[c]) du[c] + P0x_d dd).
   dforces->leftCols(3 * n).noalias() = gt * ls;
