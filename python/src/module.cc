@@ -107,6 +107,7 @@ py::dict Iteration(const QuasilinearizationIteration& it) {
   d["exponents"] = Exponents(it.exponents);
   d["function_evaluations"] = it.function_evaluations;
   d["model_evaluations"] = it.model_evaluations;
+  d["plain_start"] = it.plain_start;
   d["steps"] = it.steps;
   d["seconds"] = it.seconds;
   return d;

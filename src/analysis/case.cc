@@ -23,6 +23,12 @@ QuasilinearizationOptions QuasilinearizationOptionsFrom(const SolutionOptions& s
   options.predictive_stop = solution.method == SolutionMethod::kPropagator;
   // Its modes up to ~800/rev need 4096 intervals for 2e-7 but 1024 for 1e-5.
   if (solution.coordinates == Coordinates::kNodal) options.propagator_accuracy = 1e-5;
+  // The nodal model's step doubling, at a deformed linearization, asks twice the intervals
+  // it asks at the rigid blade (its ~800/rev modes), so it starts from the rigid blade.
+  const bool plain =
+      solution.start == ResponseStart::kPlainTable ||
+      (solution.start == ResponseStart::kAuto && solution.coordinates == Coordinates::kModal);
+  if (plain) options.plain_start = kPlainStartChange;
   return options;
 }
 

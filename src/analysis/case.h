@@ -21,6 +21,10 @@
 
 namespace rotoraero {
 
+// How the quasilinearization starts (docs/solvers.md "Plain-table start"): kAuto is
+// kPlainTable in modal coordinates and kRigid in nodal ones.
+enum class ResponseStart { kAuto, kRigid, kPlainTable };
+
 // [solution]
 struct SolutionOptions {
   Basis basis = BasisOptions{}.basis;
@@ -43,6 +47,7 @@ struct SolutionOptions {
   std::optional<int> jump_samples;
   bool locate_jumps = QuasilinearizationOptions{}.locate_jumps;  // docs/solvers.md Eq. P6
   SolutionMethod method = QuasilinearizationOptions{}.method;
+  ResponseStart start = ResponseStart::kAuto;
 };
 
 // Which blade the propulsive trim balances (docs/theory.md, "Trim types").
@@ -108,6 +113,9 @@ struct Case {
 // solution.integrator, tolerance, rk4_steps, floquet, ql_tolerance, ql_max_iterations,
 // samples, method (the propagator method with the predictive stop).
 QuasilinearizationOptions QuasilinearizationOptionsFrom(const SolutionOptions& solution);
+// The response change below which a plain-table start hands over to the full table
+// (QuasilinearizationOptions::plain_start; docs/solvers.md "Plain-table start").
+inline constexpr double kPlainStartChange = 0.5;
 // solution.jacobian, fd_step.
 BladeSystemOptions SystemOptionsFrom(const SolutionOptions& o);
 // solution.basis, modes, modes_per_dof, coordinates.

@@ -185,6 +185,7 @@ nlohmann::json AnalysisJson(const std::string& case_name, const AnalysisResult& 
          {"function_evaluations", it.function_evaluations},
          {"model_evaluations", it.model_evaluations},
          {"seconds", it.seconds},
+         {"plain_start", it.plain_start},
          {"exponents", ex}});
   }
   j["history"] = h;
@@ -225,8 +226,9 @@ std::string AnalysisTable(const std::string& case_name, const AnalysisResult& r)
   if (!r.response.converged()) s += "  " + r.response.message + "\n";
   s += fmt::format("  {:>4} {:>14} {:>14} {:>10}\n", "iter", "change", "func. evals", "seconds");
   for (const auto& it : r.response.history)
-    s += fmt::format("  {:>4} {:>14.3e} {:>14} {:>10.3f}\n", it.iteration, it.response_change,
-                     it.function_evaluations, it.seconds);
+    s += fmt::format("  {:>4} {:>14.3e} {:>14} {:>10.3f}{}\n", it.iteration, it.response_change,
+                     it.function_evaluations, it.seconds,
+                     it.plain_start ? "  plain-table start" : "");
   if (!r.tip.psi_deg.empty()) {
     double tmin = 1e300, tmax = -1e300;
     for (double t : r.tip.torsion_deg) {

@@ -428,6 +428,18 @@ std::vector<CaseKey> MakeCaseKeys() {
                "`\"propagator\"` (fourth-order Magnus propagators over the tabulated B and f, "
                "[solvers.md](solvers.md#propagator-method)) or `\"integrate\"` (the paper's: "
                "`integrator` on Eqs. (6) and (11))"),
+      Row("solution.start",
+          EnumMember<ResponseStart>([](auto& c) -> auto& { return c.solution.start; },
+                                    {{"auto", ResponseStart::kAuto},
+                                     {"rigid", ResponseStart::kRigid},
+                                     {"plain-table", ResponseStart::kPlainTable}}))
+          .Doc("how the quasilinearization starts where the loads jump (with `locate_jumps` "
+               "and `method = \"propagator\"`): `\"rigid\"` from the rigid blade on the "
+               "full table (the paper's start; `rotoraero paper` uses it); `\"plain-table\"` "
+               "the first iterations on the plain table of `samples` until the response "
+               "changes by less than 0.5, then the full table from that response "
+               "([solvers.md](solvers.md#plain-table-start)); `\"auto\"`: `\"plain-table\"` "
+               "in modal coordinates, `\"rigid\"` in nodal ones"),
       // [trim]
       Row("trim.type", EnumMember<TrimType>([](auto& c) -> auto& { return c.trim.type; },
                                             {{"propulsive", TrimType::kPropulsive},

@@ -38,6 +38,9 @@ void QuasilinearizationOptions::Validate() const {
         fmt::format("QuasilinearizationOptions::intervals must be 0 or a multiple of the "
                     "response samples ({} and {}), got {}",
                     stored, jump_stored, intervals));
+  if (!(plain_start >= 0.0 && plain_start < 1.0))
+    throw UsageError(fmt::format("QuasilinearizationOptions::plain_start must be in [0, 1), got {}",
+                                 plain_start));
   if (!(propagator_accuracy > 0.0))
     throw UsageError(fmt::format(
         "QuasilinearizationOptions::propagator_accuracy must be > 0, got {}", propagator_accuracy));
@@ -631,6 +634,9 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
   floquet_options.algorithm = options.floquet;
   const double period = 2.0 * kPi;
   int intervals = options.intervals;  // propagator method; 0: chosen at the first iteration
+  bool plain = false;                 // this iteration on the plain table (plain_start)
+  int plain_iterations = 0, full_iterations = 0;
+  std::string start_note;  // why a plain-table start was abandoned, for the message
 
   for (int k = 0; k < options.max_iterations; ++k) {
     const auto start = std::chrono::steady_clock::now();
@@ -641,34 +647,42 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
     // The jumps are located for the propagators only: CVODE would step through them by
     // rejected steps (docs/solvers.md Eq. P6).
     const bool jumps = options.locate_jumps && options.method == SolutionMethod::kPropagator;
-    if (k == 0 && jumps && table_samples > 0 && options.jump_samples > table_samples &&
+    if (k == 0 && jumps && table_samples > 0 &&
         !Linearization(system, current, 0, stored).jumps().empty()) {
-      table_samples = stored = options.jump_samples;
-      output_psi = PeriodicInterpolant::Azimuths(stored);
+      plain = options.plain_start > 0.0 && current.empty();
+      if (options.jump_samples > table_samples) {
+        table_samples = stored = options.jump_samples;
+        output_psi = PeriodicInterpolant::Azimuths(stored);
+      }
     }
-    Linearization linear(system, current, table_samples, jumps ? stored : 0,
-                         options.unresolved_jumps_fail && table_samples > 0 ? stored : 0);
+    it.plain_start = plain;
+    const int table = plain ? options.samples : table_samples, kept = plain ? table : stored;
+    Linearization linear(system, current, table, jumps && !plain ? kept : 0,
+                         options.unresolved_jumps_fail && table > 0 ? kept : 0);
     // Ends the iteration; `failed`, if given, ends the solve with its reason.
     auto finish = [&](const SolverSummary* failed = nullptr, const std::string& context = "") {
       it.model_evaluations = linear.evaluations();
       it.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       report.history.push_back(it);
       if (t_observer) t_observer(report.history.back());
-      if (failed) report.SetFrom(*failed, fmt::format("iteration {}: {}", k, context));
+      if (failed) {
+        report.SetFrom(*failed, fmt::format("iteration {}: {}", k, context));
+        report.message += start_note;
+      }
     };
-    if (linear.unresolved()) {
+    if (linear.unresolved()) {  // never on the plain table: it locates no jumps
       SolverSummary diverged;
       diverged.SetFailed(
           TerminationReason::kDiverged,
           fmt::format("the switching functions change sign {} times along q^k, more than the "
                       "{} table samples: the iteration diverges",
-                      linear.sign_changes(), stored));
+                      linear.sign_changes(), kept));
       finish(&diverged);
       return report;
     }
 
     FloquetResult floquet;
-    Eigen::MatrixXd samples(n, stored);
+    Eigen::MatrixXd samples(n, kept);
     std::vector<double> kinks;  // Eq. (P8): where the response's kinks moved
     if (options.method == SolutionMethod::kPropagator) {
       const LinearSamples Bf = [&](const std::vector<double>& psi, Eigen::MatrixXd* entries) {
@@ -684,7 +698,10 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
         return s;
       };
       PropagatorSolution solution;
-      if (intervals > 0) {
+      if (plain) {
+        solution = solve(kept);
+        it.intervals = kept;
+      } else if (intervals > 0) {
         solution = solve(intervals);
       } else {
         // Step doubling at the first iteration (docs/solvers.md, "Number of intervals"):
@@ -705,15 +722,27 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
         }
         intervals = K;
       }
-      it.intervals = intervals;
+      if (!plain) it.intervals = intervals;
       floquet = std::move(solution.floquet);
+      if (!solution.status.converged() && plain) {
+        // A failed plain-table iteration abandons the start: the solve begins again from
+        // the rigid blade on the full table (the failed iteration stays in the history).
+        start_note = fmt::format(
+            "; the plain-table start failed at iteration {} ({}), so the solve began again "
+            "from the rigid blade",
+            k, solution.status.message);
+        finish();
+        plain = false;
+        current = PeriodicInterpolant();
+        continue;
+      }
       if (!solution.status.converged()) {
         finish(&solution.status);
         return report;
       }
       it.exponents = floquet.exponents;
-      const int every = intervals / stored;
-      for (int j = 0; j < stored; ++j) samples.col(j) = solution.q[j * every];
+      const int every = it.intervals / kept;
+      for (int j = 0; j < kept; ++j) samples.col(j) = solution.q[j * every];
       kinks = std::move(solution.kinks);
     } else {
       // Phi^k(2 pi) of Eq. (9), Eqs. (10)-(14).
@@ -775,13 +804,15 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
     }
     report.floquet = std::move(floquet);
     report.response = std::move(response);
-    bool converged = it.response_change < options.tolerance &&
-                     (options.response_only || it.exponent_change < options.tolerance);
+    if (!plain) ++full_iterations;
+    bool converged =
+        !plain && it.response_change < options.tolerance &&
+        (options.response_only || (full_iterations >= 2 && it.exponent_change < options.tolerance));
     // Predictive stop (docs/solvers.md, "Stopping test"): skip the confirming iteration
     // when the next changes predicted from the quadratic convergence are far below the
     // tolerance.
     std::string predicted;
-    if (!converged && options.predictive_stop && report.history.size() >= 2) {
+    if (!converged && options.predictive_stop && full_iterations >= 3) {
       const QuasilinearizationIteration& prev = report.history.back();
       const double d = it.response_change, d_prev = prev.response_change;
       // Newton: d_{k+1} ~ d_k^2 / d_{k-1}; the exponents of the next linearization move
@@ -801,12 +832,15 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
     if (converged || k + 1 == options.max_iterations)
       report.linearization = linear.Table(QuasilinearizationReport::kLinearizationSamples);
     current = report.response;
+    if (plain && (it.response_change < options.plain_start ||
+                  ++plain_iterations >= QuasilinearizationOptions::kMaxPlainStartIterations))
+      plain = false;
     finish();
     if (converged) {
       report.SetConverged(fmt::format(
           "converged in {} iterations: response change {:.3g}, exponent change {:.3g}{} "
-          "(tolerance {:.3g})",
-          k + 1, it.response_change, it.exponent_change, predicted, options.tolerance));
+          "(tolerance {:.3g}){}",
+          k + 1, it.response_change, it.exponent_change, predicted, options.tolerance, start_note));
       return report;
     }
   }
@@ -815,6 +849,7 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
       "not converged in {} iterations: response change {:.3g}, exponent change {:.3g} "
       "(tolerance {:.3g})",
       options.max_iterations, last.response_change, last.exponent_change, options.tolerance);
+  text += start_note;
   if (options.max_iterations > 1 && last.response_change < 100.0 * options.ode.tolerance &&
       last.exponent_change < 100.0 * options.ode.tolerance) {
     text += fmt::format(

@@ -5,7 +5,8 @@
 // Phi^k(2 pi) of q' = B^k q (single or n pass, Eqs. 9-14), qbar^k from q' = B^k q + f^k,
 // qbar(0) = 0, then [I - Phi^k(2 pi)] q^{k+1}(0) = qbar^k(2 pi) (Eq. 16) and q^{k+1}(psi)
 // from q' = B^k q + f^k over one period; or all three from one set of Magnus
-// propagators (method kPropagator). Start: q^0 = 0 (rigid blade).
+// propagators (method kPropagator). Start: q^0 = 0 (rigid blade), or `initial`; with
+// `plain_start` the first iterations run on the plain table.
 // Derivation and stopping test: docs/solvers.md.
 #pragma once
 
@@ -90,6 +91,16 @@ struct QuasilinearizationOptions {
   SolutionMethod method = SolutionMethod::kPropagator;
   int intervals = 0;
   double propagator_accuracy = 2e-7;
+  // A cheaper start than the rigid blade (docs/solvers.md "Plain-table start"): > 0 with
+  // the propagator method, located jumps, samples > 0, no `initial` and jumps along
+  // q^0: the first iterations use the plain table (`samples`, no located jumps, as many
+  // intervals as samples) until the response change falls below plain_start (at most
+  // kMaxPlainStartIterations), the rest the full table from that response. The stopping
+  // test and the predictive stop count only the full iterations (at least two), so the
+  // fixed point and its test are the full table's. 0: every iteration on the full table
+  // from the rigid blade (Celi & Friedmann's start).
+  double plain_start = 0.0;
+  static constexpr int kMaxPlainStartIterations = 4;
 
   void Validate() const;  // throws UsageError naming the field
 };
@@ -106,6 +117,7 @@ struct QuasilinearizationIteration {
   long steps = 0;              // integrator steps, all integrations of the iteration
                                // (propagator method: intervals, summed over the trials)
   int intervals = 0;           // propagator method: intervals of the propagators used
+  bool plain_start = false;    // on the plain table (QuasilinearizationOptions::plain_start)
   double seconds = 0.0;
 };
 

@@ -19,8 +19,10 @@ const std::vector<double>& FigureMu() {
 bool Same(double a, double b) { return std::abs(a - b) < 1e-12; }
 
 Case Baseline(BladeKind b, const std::vector<std::string>& overrides) {
-  return b == BladeKind::kStiff ? ParseCase(kStiffInplaneToml, "stiff-inplane.toml", overrides)
-                                : ParseCase(kSoftInplaneToml, "soft-inplane.toml", overrides);
+  Case c = b == BladeKind::kStiff ? ParseCase(kStiffInplaneToml, "stiff-inplane.toml", overrides)
+                                  : ParseCase(kSoftInplaneToml, "soft-inplane.toml", overrides);
+  c.solution.start = ResponseStart::kRigid;  // the paper's start, q^0 = 0 (issue 11)
+  return c;
 }
 
 std::string BladeName(const std::string& family) { return family.substr(0, family.find('-')); }

@@ -294,6 +294,7 @@ std::string SerializeSweepPoint(const SweepPointResult& p) {
     w.Put(it.model_evaluations);
     w.Put(it.steps);
     w.Put(it.seconds);
+    w.Put<int>(it.plain_start ? 1 : 0);
   }
   Put(w, static_cast<const SolverSummary&>(q.floquet));
   w.PutMatrix(q.floquet.transition);
@@ -343,6 +344,9 @@ void DeserializeSweepPoint(std::string_view bytes, SweepPointResult* p) {
     r.Get(&it.model_evaluations);
     r.Get(&it.steps);
     r.Get(&it.seconds);
+    const int plain = r.Get<int>();
+    if (plain != 0 && plain != 1) Reader::Fail();
+    it.plain_start = plain == 1;
   }
   Get(r, static_cast<SolverSummary*>(&q.floquet));
   r.GetMatrix(&q.floquet.transition);

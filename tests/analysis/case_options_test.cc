@@ -85,6 +85,22 @@ TEST(CaseOptionsTest, JumpSamplesDefaultPerCoordinates) {
   EXPECT_EQ(QuasilinearizationOptionsFrom(s).jump_samples, 0);
 }
 
+// solution.start: "auto" is the plain-table start in modal coordinates and the rigid
+// start in nodal ones; "rigid" and "plain-table" hold in both.
+TEST(CaseOptionsTest, StartPerCoordinates) {
+  SolutionOptions s;
+  EXPECT_EQ(s.start, ResponseStart::kAuto);
+  EXPECT_EQ(QuasilinearizationOptionsFrom(s).plain_start, kPlainStartChange);
+  s.coordinates = Coordinates::kNodal;
+  EXPECT_EQ(QuasilinearizationOptionsFrom(s).plain_start, 0.0);
+  s.start = ResponseStart::kPlainTable;
+  EXPECT_EQ(QuasilinearizationOptionsFrom(s).plain_start, kPlainStartChange);
+  s.coordinates = Coordinates::kModal;
+  s.start = ResponseStart::kRigid;
+  EXPECT_EQ(QuasilinearizationOptionsFrom(s).plain_start, 0.0);
+  EXPECT_EQ(QuasilinearizationOptions{}.plain_start, 0.0);
+}
+
 TEST(CaseOptionsTest, RigidFlapParametersOfTheCase) {
   Case c;
   c.model.lock_number = 7.0;

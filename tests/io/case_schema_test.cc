@@ -102,7 +102,7 @@ TEST(CaseSchemaTest, KeysAreUniqueAndSectionsFollowTheStructs) {
     EXPECT_FALSE(k.doc.empty()) << k.key;
     keys.push_back(k.key);
   }
-  EXPECT_EQ(keys.size(), 63u);
+  EXPECT_EQ(keys.size(), 64u);
   EXPECT_THAT(CaseSections(),
               ElementsAre("case", "model", "blade", "blade.targets", "rotor", "flight", "aero",
                           "solution", "trim", "controls", "inflow"));

@@ -384,6 +384,104 @@ TEST(QuasilinearizationTest, JumpSamplesWhereTheModelJumps) {
   }
 }
 
+// q' = -(1 + chi) q - q^3 + 2 chi + cos psi, chi as in SwitchedDecay: B and f jump at
+// fixed azimuths, and the cubic term makes the iteration take several Newton steps.
+class SwitchedCubicDecay : public PeriodicSystemWithJacobians {
+ public:
+  int size() const override { return 1; }
+  int num_switches() const override { return 1; }
+
+ protected:
+  void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd&,
+                           Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
+                           Eigen::MatrixXd* dFdqdot) const override {
+    const double chi = std::sin(psi) + 0.5 < 0.0 ? 1.0 : 0.0, x = q(0);
+    if (F)
+      *F = Eigen::VectorXd::Constant(1, -(1.0 + chi) * x - x * x * x + 2.0 * chi + std::cos(psi));
+    if (dFdq) *dFdq = Eigen::MatrixXd::Constant(1, 1, -(1.0 + chi) - 3.0 * x * x);
+    if (dFdqdot) *dFdqdot = Eigen::MatrixXd::Zero(1, 1);
+  }
+  void DoSwitches(double psi, const Eigen::VectorXd&, const Eigen::VectorXd&,
+                  Eigen::VectorXd* s) const override {
+    *s = Eigen::VectorXd::Constant(1, std::sin(psi) + 0.5);
+  }
+};
+
+// The plain-table start (docs/solvers.md "Plain-table start"): the first iterations on
+// the plain 64-sample table, flagged, without the jump evaluations; then the full table
+// (128 samples and the jumps) to the same fixed point as the rigid start, within the
+// tolerance; at least two full iterations.
+TEST(QuasilinearizationTest, PlainTableStartEndsAtTheFullTablesFixedPoint) {
+  const SwitchedCubicDecay system;
+  QuasilinearizationReport r[2];
+  for (int plain = 0; plain < 2; ++plain) {
+    QuasilinearizationOptions o;
+    o.tolerance = 1e-10;
+    o.plain_start = plain == 1 ? 0.5 : 0.0;
+    r[plain] = SolvePeriodicResponse(system, o);
+    ASSERT_TRUE(r[plain].converged()) << r[plain].FullReport();
+    EXPECT_EQ(r[plain].response.samples(), 128);
+  }
+  for (const QuasilinearizationIteration& it : r[0].history) EXPECT_FALSE(it.plain_start);
+  std::size_t starts = 0;
+  while (starts < r[1].history.size() && r[1].history[starts].plain_start) {
+    EXPECT_EQ(r[1].history[starts].model_evaluations, 64);
+    EXPECT_EQ(r[1].history[starts].intervals, 64);
+    ++starts;
+  }
+  EXPECT_GE(starts, 1u);
+  EXPECT_LE(starts, static_cast<std::size_t>(QuasilinearizationOptions::kMaxPlainStartIterations));
+  ASSERT_GE(r[1].history.size(), starts + 2);
+  for (std::size_t i = starts; i < r[1].history.size(); ++i) {
+    EXPECT_FALSE(r[1].history[i].plain_start);
+    EXPECT_GT(r[1].history[i].model_evaluations, 128);  // the table and the jumps
+  }
+  double diff = 0.0;
+  for (double psi = 0.0; psi < 2.0 * kPi; psi += 0.01)
+    diff = std::max(diff, std::abs(r[1].q(psi)(0) - r[0].q(psi)(0)));
+  EXPECT_LT(diff, 1e-9);
+  EXPECT_NEAR(r[1].floquet.exponents[0].zeta, r[0].floquet.exponents[0].zeta, 1e-9);
+}
+
+// q' = (chi - 21/64) q + 1, chi as in SwitchedDecay: 21 of the 64 table samples have
+// chi = 1, so the plain table's B has mean zero and Phi(2 pi) = 1 (Eq. 16 singular),
+// while the exact mean is 1/3 - 21/64 = 1/192 per rev. The failed start is abandoned:
+// the solve begins again from the rigid blade on the full table and says so.
+class PlainTableSingular : public PeriodicSystemWithJacobians {
+ public:
+  int size() const override { return 1; }
+  int num_switches() const override { return 1; }
+
+ protected:
+  void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd&,
+                           Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
+                           Eigen::MatrixXd* dFdqdot) const override {
+    const double b = (std::sin(psi) + 0.5 < 0.0 ? 1.0 : 0.0) - 21.0 / 64.0;
+    if (F) *F = Eigen::VectorXd::Constant(1, b * q(0) + 1.0);
+    if (dFdq) *dFdq = Eigen::MatrixXd::Constant(1, 1, b);
+    if (dFdqdot) *dFdqdot = Eigen::MatrixXd::Zero(1, 1);
+  }
+  void DoSwitches(double psi, const Eigen::VectorXd&, const Eigen::VectorXd&,
+                  Eigen::VectorXd* s) const override {
+    *s = Eigen::VectorXd::Constant(1, std::sin(psi) + 0.5);
+  }
+};
+
+TEST(QuasilinearizationTest, AFailedPlainTableStartBeginsAgainFromTheRigidBlade) {
+  QuasilinearizationOptions o;
+  o.plain_start = 0.5;
+  const QuasilinearizationReport r = SolvePeriodicResponse(PlainTableSingular(), o);
+  ASSERT_TRUE(r.converged()) << r.FullReport();
+  ASSERT_EQ(r.history.size(), 3u);
+  EXPECT_TRUE(r.history[0].plain_start);
+  EXPECT_FALSE(r.history[1].plain_start);
+  EXPECT_NEAR(r.floquet.exponents[0].zeta, 1.0 / 192.0, 1e-10);
+  EXPECT_NE(r.message.find("the plain-table start failed at iteration 0 (I - Phi(2 pi) is "
+                           "singular"),
+            std::string::npos)
+      << r.message;
+}
+
 // q' = -q + chi, chi = 1 where sin(10 psi + 0.1) < 0; four switching functions
 // sin(10 psi + 0.1 + 0.7 i), 80 sign changes per rev in all, more than a 64-sample table.
 class ManySwitches : public PeriodicSystemWithJacobians {

@@ -86,6 +86,19 @@ TEST(SweepTransport, SplitSweepThroughBytesEqualsRunSweep) {
   }
 }
 
+// The rigid flap has no plain-table start; a flagged iteration travels as one.
+TEST(SweepTransport, PlainTableStartRowsTravel) {
+  Sweeps s;
+  SweepPointResult p = s.direct.points[0];
+  ASSERT_GE(p.result.response.history.size(), 2u);
+  p.result.response.history[0].plain_start = true;
+  SweepPointResult q;
+  q.point.index = p.point.index;
+  DeserializeSweepPoint(SerializeSweepPoint(p), &q);
+  EXPECT_TRUE(q.result.response.history[0].plain_start);
+  EXPECT_FALSE(q.result.response.history[1].plain_start);
+}
+
 TEST(SweepTransport, BytesReadBackAreWrittenAgainIdentically) {
   Sweeps s;
   for (const SweepPointResult& p : s.direct.points) {
