@@ -27,8 +27,7 @@ TEST(PlainStartTest, SameExponentsAsTheRigidStartFromFewerFullIterations) {
   const AnalysisResult rigid = Analyze(c, s, 0.5);
   ASSERT_TRUE(plain.ok() && rigid.ok()) << plain.failure << rigid.failure;
   ASSERT_TRUE(plain.response.history.front().plain_start);
-  for (const QuasilinearizationIteration& it : rigid.response.history)
-    EXPECT_FALSE(it.plain_start);
+  for (const QuasilinearizationIteration& it : rigid.response.history) EXPECT_FALSE(it.plain_start);
   // Measured: 3 plain-table and 3 full iterations against 6 full.
   EXPECT_LT(FullIterations(plain.response), FullIterations(rigid.response));
   EXPECT_LT(plain.response.model_evaluations(), rigid.response.model_evaluations());
