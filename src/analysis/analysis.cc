@@ -56,7 +56,10 @@ std::pair<double, double> FirstHarmonics(F&& f) {
 // The periodic response of a quasilinearization report, for the hub loads.
 PeriodicResponse ResponseOf(const QuasilinearizationReport& r) {
   if (r.response.empty()) return {};
-  return {[&r](double psi) { return r.q(psi); }, [&r](double psi) { return r.qdot(psi); }};
+  return {[&r](double psi) { return r.q(psi); }, [&r](double psi) { return r.qdot(psi); },
+          [&r](const std::vector<double>& psi, Eigen::MatrixXd* q) {
+            r.response.EvaluateAt(psi, q, nullptr);
+          }};
 }
 
 // Fills the trim's loads with the analysed model's own (types other than propulsive).
@@ -257,10 +260,13 @@ void AnalyzeRigid(const Case& c, double mu, AnalysisResult* out) {
   }
   if (c.trim.type != TrimType::kPropulsive) TrimLoadsFromResponse(&r);
   if (!r.response.response.empty()) {
+    std::vector<double> azimuths(73);
+    for (int i = 0; i < 73; ++i) azimuths[i] = 2 * kPi * i / 72;
+    Eigen::MatrixXd q;
+    r.response.response.EvaluateAt(azimuths, &q, nullptr);
     for (int i = 0; i < 73; ++i) {
-      double psi = 2 * kPi * i / 72;
-      r.tip.psi_deg.push_back(psi * kRadToDeg);
-      r.tip.flap.push_back(r.response.q(psi)(0));
+      r.tip.psi_deg.push_back(azimuths[i] * kRadToDeg);
+      r.tip.flap.push_back(q(0, i));
       r.tip.lag.push_back(0.0);
       r.tip.torsion_deg.push_back(0.0);
     }

@@ -113,7 +113,10 @@ void ApplyOverride(toml::table& root, const std::string& text, const std::string
   if (!IsUtf8(value)) throw InputError(kOverrideSource, key, "the value is not valid UTF-8");
   toml::table doc;
   try {
-    doc = toml::parse("v = " + value, std::string_view(kOverrideSource));
+    // A TOML string starts with a quote: any other value of a string key is quoted as it
+    // is, without the parse that would fail (an exception per sweep point).
+    const bool bare = k->is_string() && value[0] != '"' && value[0] != '\'';
+    doc = toml::parse("v = " + (bare ? Quote(value) : value), std::string_view(kOverrideSource));
     if (k->is_string() && !doc["v"].is_string()) {
       doc = toml::parse("v = " + Quote(value), std::string_view(kOverrideSource));
     }

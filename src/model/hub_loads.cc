@@ -19,11 +19,11 @@ V3 Cross(const V3& a, const V3& b) {
 }
 V3 Add(const V3& a, const V3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 V3 Scale(double s, const V3& a) { return {s * a[0], s * a[1], s * a[2]}; }
-// Rotating hub axes to the non-rotating frame: rotation psi about Z.
-V3 ToFixed(double psi, const V3& a) {
-  const double c = std::cos(psi), s = std::sin(psi);
+// Rotating hub axes to the non-rotating frame: rotation psi about Z (c, s: its cos, sin).
+V3 ToFixed(double c, double s, const V3& a) {
   return {c * a[0] - s * a[1], s * a[0] + c * a[1], a[2]};
 }
+V3 ToFixed(double psi, const V3& a) { return ToFixed(std::cos(psi), std::sin(psi), a); }
 V3 Value(const std::array<Jet<double>, 3>& j) { return {j[0].v, j[1].v, j[2].v}; }
 // Rate of a rotating-axes vector seen from the non-rotating frame, in rotating axes:
 // r' + Z x r (Omega = 1 about Z).
@@ -55,7 +55,9 @@ RotorHubLoads RotorLoadsFromSamples(const std::vector<BladeLoadSample>& samples,
   auto harmonic = [&](int n, V3* fr, V3* fi, V3* mr, V3* mi) {
     std::array<std::complex<double>, 3> f{}, mo{}, p{}, h{};
     for (int k = 0; k < m; ++k) {
-      const std::complex<double> e = std::polar(1.0 / m, -2.0 * kPi * n * k / m);
+      // n = 0: polar(1/m, -0) exactly, without its sincos.
+      const std::complex<double> e = n == 0 ? std::complex<double>(1.0 / m, -0.0)
+                                            : std::polar(1.0 / m, -2.0 * kPi * n * k / m);
       for (int i = 0; i < 3; ++i) {
         f[i] += samples[k].force[i] * e;
         mo[i] += samples[k].moment[i] * e;
@@ -163,10 +165,18 @@ RotorHubLoads RigidFlapHubLoads(const RigidFlap& system, const RotorProperties& 
   const GaussRule rule = GaussLegendre(4);  // exact: the integrands are cubic in r
   samples = SampleCount(samples, rotor.blades);
   std::vector<BladeLoadSample> s(samples);
+  Eigen::MatrixXd q_at;
+  if (response.q_at) {
+    std::vector<double> azimuths(samples);
+    for (int k = 0; k < samples; ++k) azimuths[k] = 2.0 * kPi * k / samples;
+    response.q_at(azimuths, &q_at);
+  }
   for (int k = 0; k < samples; ++k) {
     const double psi = 2.0 * kPi * k / samples;
-    const Eigen::VectorXd q = response.q(psi);
-    const double beta = q(0), dbeta = q(1);
+    Eigen::VectorXd q;
+    if (!response.q_at) q = response.q(psi);
+    const double beta = response.q_at ? q_at(0, k) : q(0);
+    const double dbeta = response.q_at ? q_at(1, k) : q(1);
     const double sp = std::sin(psi), cp = std::cos(psi);
     const double theta0 = pr.theta0 + pr.theta1c * cp + pr.theta1s * sp;
     // Section loads by rho a c (Omega R)^2 per unit span r [Johnson 1980, Sec. 5.2]:
@@ -182,15 +192,15 @@ RotorHubLoads RigidFlapHubLoads(const RigidFlap& system, const RotorProperties& 
     }
     const double fr = -beta * fz;
     // Rotating axes (radial, direction of rotation, up) to the non-rotating frame.
-    const V3 force = ToFixed(psi, {fr, -fx, fz});
+    const V3 force = ToFixed(cp, sp, {fr, -fx, fz});
     // Flap-spring moment on the hub, K_beta beta about -e_psi, by rho a c (Omega R)^2 R^2:
     // K_beta = (p^2 - 1) I_b Omega^2 and I_b = rho a c R^4 / gamma.
-    const V3 moment = ToFixed(psi, {0.0, -(p2 - 1.0) * beta / gamma, 0.0});
+    const V3 moment = ToFixed(cp, sp, {0.0, -(p2 - 1.0) * beta / gamma, 0.0});
     // Momentum of a uniform blade: first mass moment S_b = 3 I_b / (2 R), centre-of-mass
     // direction u = (cos beta, 0, sin beta) in rotating axes; p = S_b d/dpsi (R(psi) u).
     const double sb = 1.5 / gamma;
     const V3 momentum = ToFixed(
-        psi, {sb * (-std::sin(beta) * dbeta), sb * std::cos(beta), sb * std::cos(beta) * dbeta});
+        cp, sp, {sb * (-std::sin(beta) * dbeta), sb * std::cos(beta), sb * std::cos(beta) * dbeta});
     s[k] = {force, moment, momentum, {0.0, 0.0, 0.0}};
   }
   // sigma a F per blade is N_b times this blade's share (Eq. (H8)).

@@ -34,6 +34,8 @@ namespace rotoraero {
 // solve/quasilinearization.h); empty functions: there is none.
 struct PeriodicResponse {
   std::function<Eigen::VectorXd(double psi)> q, qdot;
+  // Optional: column j is q(psi[j]), the same numbers as q (fewer calls).
+  std::function<void(const std::vector<double>& psi, Eigen::MatrixXd* q)> q_at;
   bool empty() const { return !q || !qdot; }
 };
 

@@ -37,11 +37,17 @@ struct Spectrum {
   Eigen::MatrixXcd vectors;
 };
 
-Spectrum Decompose(const Eigen::MatrixXd& A) {
-  Eigen::EigenSolver<Eigen::MatrixXd> solver(A, true);
+template <class M>
+Spectrum DecomposeAs(const Eigen::MatrixXd& A) {
+  Eigen::EigenSolver<M> solver(A, true);
   Spectrum e{solver.eigenvalues(), solver.eigenvectors()};
   for (int j = 0; j < e.vectors.cols(); ++j) e.vectors.col(j).normalize();
   return e;
+}
+
+// Two states (the rigid flap) with a fixed-size solver: no allocation in it.
+Spectrum Decompose(const Eigen::MatrixXd& A) {
+  return A.rows() == 2 ? DecomposeAs<Eigen::Matrix2d>(A) : DecomposeAs<Eigen::MatrixXd>(A);
 }
 
 // Distance of two eigenvalues: plain (step 2) or of their logarithms (multipliers).
@@ -207,43 +213,38 @@ std::vector<Track> StartTracks(const Eigen::MatrixXd& A0, const ModeReference& r
 class Monodromy {
  public:
   Monodromy(const PeriodicInterpolant& B, const Eigen::MatrixXd& B0, int n, int* computed)
-      : n_(n), k_(B.samples()), h_(2.0 * kPi / k_), B0_(B0), computed_(computed) {
+      : n_(n), k_(B.samples()), h_(2.0 * kPi / k_), computed_(computed) {
     std::vector<double> psi(2 * k_);
     for (int k = 0; k < k_; ++k) GaussPoints(k, k_, &psi[2 * k], &psi[2 * k + 1]);
-    Eigen::MatrixXd entries;
-    B.EvaluateMany(psi, &entries);
-    d_.reserve(psi.size());
-    for (Eigen::Index j = 0; j < entries.cols(); ++j)
-      d_.push_back(Eigen::Map<const Eigen::MatrixXd>(entries.col(j).data(), n_, n_) - B0_);
+    B.EvaluateMany(psi, &d_);
+    b0_ = Eigen::Map<const Eigen::VectorXd>(B0.data(), n_ * n_);
+    d_.colwise() -= b0_;
   }
   int intervals() const { return k_; }
   // exp(Omega_k) at s, k = 0..K-1 (those of s = 1 are kept: the continuation ends there,
   // and the periodic eigenvectors need them again).
-  const std::vector<Eigen::MatrixXd>& Propagators(double s) const {
-    std::vector<Eigen::MatrixXd>& e = s == 1.0 ? one_ : e_;
-    if (e.empty() || (s != 1.0 && s != s_)) {
-      std::vector<Eigen::MatrixXd> a(d_.size());
-      for (std::size_t i = 0; i < d_.size(); ++i) a[i] = B0_ + s * d_[i];
-      e = MagnusPropagators(a, h_);
+  const rotoraero::Propagators& Propagators(double s) const {
+    rotoraero::Propagators& e = s == 1.0 ? one_ : e_;
+    if (e.E.empty() || (s != 1.0 && s != s_)) {
+      a_ = s * d_;
+      a_.colwise() += b0_;
+      MagnusPropagators(a_, n_, h_, &e);
       if (s != 1.0) s_ = s;
       ++*computed_;
     }
     return e;
   }
-  Eigen::MatrixXd operator()(double s) const {
-    Eigen::MatrixXd phi = Eigen::MatrixXd::Identity(n_, n_);
-    for (const Eigen::MatrixXd& e : Propagators(s)) phi = e * phi;
-    return phi;
-  }
+  Eigen::MatrixXd operator()(double s) const { return Propagators(s).Monodromy(); }
 
  private:
   int n_, k_;
   double h_;
-  Eigen::MatrixXd B0_;
-  std::vector<Eigen::MatrixXd> d_;
-  int* computed_;  // sets of propagators computed
+  Eigen::VectorXd b0_;  // vec(B0)
+  Eigen::MatrixXd d_;   // column j: vec(B(psi_j) - B0) at the Gauss points
+  int* computed_;       // sets of propagators computed
   mutable double s_ = 0.0;
-  mutable std::vector<Eigen::MatrixXd> e_, one_;
+  mutable Eigen::MatrixXd a_;  // work: vec(B0 + s (B - B0))
+  mutable rotoraero::Propagators e_, one_;
 };
 
 // Two pairs that lock at the same j/2 per rev give four real multipliers, and the two
@@ -308,7 +309,9 @@ Eigen::VectorXd HarmonicEnergy(const Eigen::MatrixXcd& p, double omega_principal
   const int lo = -K / 2 + 1;
   // c_k = 1/K sum_j exp(-2 pi i k j / K) p_j for all k at once: C = p W (W per thread,
   // for the last K).
-  thread_local Eigen::MatrixXcd W;
+  // A few rows (the rigid flap: 2): C^T = W^T p^T a matrix-vector product per row, which
+  // does not pack W as the matrix product does.
+  thread_local Eigen::MatrixXcd W, Wt;
   if (W.rows() != K) {
     const SampleAngles& angles = SampleAnglesOf(K);
     W.resize(K, K);
@@ -317,9 +320,17 @@ Eigen::VectorXd HarmonicEnergy(const Eigen::MatrixXcd& p, double omega_principal
         const int m = static_cast<int>(((static_cast<long>(lo + idx) * j) % K + K) % K);
         W(j, idx) = Complex(angles.cos[m] / K, -angles.sin[m] / K);
       }
+    Wt = W.transpose();
   }
-  const Eigen::MatrixXcd C = p * W;
-  Eigen::VectorXd energy = C.colwise().squaredNorm().transpose();
+  constexpr Eigen::Index kFewRows = 4;
+  Eigen::VectorXd energy(K);
+  if (p.rows() <= kFewRows) {
+    energy.setZero();
+    for (Eigen::Index r = 0; r < p.rows(); ++r)
+      energy.noalias() += (Wt * p.row(r).transpose()).cwiseAbs2();
+  } else {
+    energy.noalias() = (p * W).colwise().squaredNorm().transpose();
+  }
   if (is_real) {
     const int mirror_shift = static_cast<int>(std::lround(2.0 * omega_principal));
     Eigen::VectorXd merged = Eigen::VectorXd::Zero(K);
@@ -380,7 +391,7 @@ std::vector<IdentifiedMode> LabelByContinuation(const std::vector<FloquetExponen
 
   // Step 3: B0 -> B(psi), multipliers of the Magnus monodromy.
   for (Track& t : tracks) t.value = std::exp(2.0 * kPi * t.eta);
-  std::vector<Eigen::MatrixXd> propagators;
+  Propagators propagators;
   if (!constant) {
     const Monodromy monodromy(linearization, B0, n, &count.monodromies);
     const bool one_label = std::all_of(tracks.begin(), tracks.end(),
@@ -435,7 +446,7 @@ std::vector<IdentifiedMode> LabelByContinuation(const std::vector<FloquetExponen
     } else {
       // p(psi_k) = exp(-eta psi_k) Phi(psi_k) v in reference-mode coordinates, weighted
       // so that |.|^2 is the mechanical energy: w_r a_r and a'_r (a = P y, a' = P y').
-      const int K = static_cast<int>(propagators.size());
+      const int K = propagators.intervals();
       const int refs = static_cast<int>(reference.projection.rows());
       const Complex eta(e.zeta, mode.omega_principal);
       Eigen::VectorXd w(refs);
@@ -447,7 +458,7 @@ std::vector<IdentifiedMode> LabelByContinuation(const std::vector<FloquetExponen
         const Complex decay = std::exp(-eta * (2.0 * kPi * k / K));
         p.col(k).head(refs) = decay * w.cast<Complex>().cwiseProduct(P * x.head(m));
         p.col(k).tail(refs) = decay * (P * x.segment(m, m));
-        x = propagators[k] * x;
+        x = propagators.E[k] * x;
       }
       const Eigen::VectorXd energy = HarmonicEnergy(p, mode.omega_principal, mode.is_real);
       int best = 0;

@@ -50,8 +50,15 @@ class PeriodicInterpolant {
   // The interpolant's mean over a period: the remainder's, plus pi / 6 per slope jump
   // (the mean of G; H has mean zero).
   Eigen::VectorXd Mean() const;
+  // Values and derivatives at many azimuths, columns j of *x and *xdot (either may be
+  // null) at psi[j]: the numbers of Evaluate at each, with the harmonics of the azimuths
+  // kept per thread (no trigonometric calls for azimuths seen before).
+  void EvaluateAt(const std::vector<double>& psi, Eigen::MatrixXd* x, Eigen::MatrixXd* xdot) const;
   // Values at many azimuths: column j of *x is the value at psi[j] (one matrix product).
   void EvaluateMany(const std::vector<double>& psi, Eigen::MatrixXd* x) const;
+  // The interpolant of the first `rows` rows (without jumps): those rows of this one, with
+  // its harmonics (one fitted to those rows of the samples might keep fewer).
+  PeriodicInterpolant TopRows(int rows) const;
   // The stored sample j.
   Eigen::VectorXd Sample(int j) const { return samples_.col(j); }
   const Eigen::MatrixXd& sample_matrix() const { return samples_; }
@@ -61,7 +68,8 @@ class PeriodicInterpolant {
  private:
   int n_ = 0;
   Eigen::MatrixXd samples_;
-  // d x 2 (K + 1): the coefficients of cos(k psi), k = 0..K, then of sin(k psi).
+  // d x 2 (K + 1): the coefficients of cos(k psi) and sin(k psi), k = 0..K, interleaved;
+  // K = N / 2 less the trailing harmonics that are round-off in every row (Fit).
   Eigen::MatrixXd coefficients_;
   // The same, row-major, for Evaluate if there are at most kMaxRowMajorRows rows.
   static constexpr int kMaxRowMajorRows = 32;
@@ -73,6 +81,9 @@ class PeriodicInterpolant {
   Eigen::MatrixXd JumpTerms(const std::vector<double>& psi) const;
 
   void Fit(const Eigen::MatrixXd& samples);
+  // Evaluate at psi with t its harmonics (Harmonics' layout).
+  void EvaluateWith(double psi, const Eigen::Ref<const Eigen::VectorXd>& t, Eigen::VectorXd* x,
+                    Eigen::VectorXd* xdot) const;
 };
 
 }  // namespace rotoraero

@@ -199,25 +199,40 @@ Eigen::MatrixXd MagnusExponent(const Eigen::MatrixXd& A1, const Eigen::MatrixXd&
   return Magnus(A1, A2, h);
 }
 
-std::vector<Eigen::MatrixXd> MagnusPropagators(const std::vector<Eigen::MatrixXd>& A, double h) {
-  ROTORAERO_ASSERT(!A.empty() && A.size() % 2 == 0);
-  return WithSize(static_cast<int>(A[0].rows()), [&](auto size) {
+void MagnusPropagators(const Eigen::MatrixXd& A, int n, double h, Propagators* e) {
+  ROTORAERO_ASSERT(A.cols() > 0 && A.cols() % 2 == 0 && A.rows() == n * n);
+  const int intervals = static_cast<int>(A.cols() / 2);
+  e->E.resize(n, n, intervals);
+  e->g.resize(n, 1, 0);
+  WithSize(n, [&](auto size) {
     using M = Eigen::Matrix<double, decltype(size)::value, decltype(size)::value>;
-    std::vector<Eigen::MatrixXd> e(A.size() / 2);
     Eigen::VectorXd d;  // from the first interval, as in PropagatorsOfSize
-    M a1, a2, omega, exp_omega;
-    for (std::size_t k = 0; k < e.size(); ++k) {
-      a1 = A[2 * k];
-      a2 = A[2 * k + 1];
+    M a1(n, n), a2(n, n), omega(n, n), exp_omega(n, n);
+    for (int k = 0; k < intervals; ++k) {
+      a1 = Eigen::Map<const Eigen::MatrixXd>(A.col(2 * k).data(), n, n);
+      a2 = Eigen::Map<const Eigen::MatrixXd>(A.col(2 * k + 1).data(), n, n);
       omega = Magnus(a1, a2, h);
       if (k == 0) d = UsefulBalancing(omega);
       if (d.size() > 0) Similarity(d, &omega, false);
       Exponential(omega, &exp_omega);
       if (d.size() > 0) Similarity(d, &exp_omega, true);
-      e[k] = exp_omega;
+      e->E[k] = exp_omega;
     }
-    return e;
   });
+}
+
+std::vector<Eigen::MatrixXd> MagnusPropagators(const std::vector<Eigen::MatrixXd>& A, double h) {
+  ROTORAERO_ASSERT(!A.empty() && A.size() % 2 == 0);
+  const auto n = A[0].rows();
+  Eigen::MatrixXd columns(n * n, static_cast<Eigen::Index>(A.size()));
+  for (std::size_t j = 0; j < A.size(); ++j)
+    columns.col(static_cast<Eigen::Index>(j)) =
+        Eigen::Map<const Eigen::VectorXd>(A[j].data(), n * n);
+  Propagators p;
+  MagnusPropagators(columns, static_cast<int>(n), h, &p);
+  std::vector<Eigen::MatrixXd> e(A.size() / 2);
+  for (std::size_t k = 0; k < e.size(); ++k) e[k] = p.E[static_cast<int>(k)];
+  return e;
 }
 
 void GaussPoints(int k, int intervals, double* psi1, double* psi2) {
@@ -241,21 +256,19 @@ Eigen::MatrixXd Propagators::Monodromy() const {
   });
 }
 
-std::vector<Eigen::VectorXd> Propagators::March(const Eigen::VectorXd& q0) const {
-  std::vector<Eigen::VectorXd> q{q0};
-  q.reserve(E.size() + 1);
+Eigen::MatrixXd Propagators::March(const Eigen::VectorXd& q0) const {
+  Eigen::MatrixXd q(q0.size(), E.size() + 1);
+  q.col(0) = q0;
   WithSize(static_cast<int>(q0.size()), [&](auto size) {
     constexpr int N = decltype(size)::value;
     using V = Eigen::Matrix<double, N, 1>;
     for (int k = 0; k < E.size(); ++k) {
-      V next;
       if constexpr (N == Eigen::Dynamic)
-        next = E[k] * q.back();
+        q.col(k + 1).noalias() = E[k] * q.col(k);
       else
-        next = Eigen::Map<const Eigen::Matrix<double, N, N>>(E[k].data()) *
-               Eigen::Map<const V>(q.back().data());
-      if (!g.empty()) next += g[k];
-      q.emplace_back(std::move(next));
+        q.col(k + 1) = Eigen::Map<const Eigen::Matrix<double, N, N>>(E[k].data()) *
+                       Eigen::Map<const V>(q.col(k).data());
+      if (!g.empty()) q.col(k + 1) += g[k];
     }
   });
   return q;

@@ -24,11 +24,6 @@ using LinearFunction = std::function<void(double psi, Eigen::MatrixXd* B, Eigen:
 //   Omega = h/2 (A1 + A2) + sqrt(3)/12 h^2 [A2, A1].
 Eigen::MatrixXd MagnusExponent(const Eigen::MatrixXd& A1, const Eigen::MatrixXd& A2, double h);
 
-// exp(Omega_k) of intervals k = 0..K-1 of length h from A = [A1_0, A2_0, A1_1, ...], B at
-// their Gauss points (2K matrices), balanced once for all as ComputePropagators (work on
-// the stack for a few states).
-std::vector<Eigen::MatrixXd> MagnusPropagators(const std::vector<Eigen::MatrixXd>& A, double h);
-
 // The Gauss points of interval k of K over [0, 2 pi).
 void GaussPoints(int k, int intervals, double* psi1, double* psi2);
 
@@ -55,9 +50,16 @@ struct Propagators {
   int intervals() const { return E.size(); }
   // Phi(2 pi) = E_{K-1} ... E_0 (Eq. P3).
   Eigen::MatrixXd Monodromy() const;
-  // q(psi_k), k = 0..K (psi_K = 2 pi), from q(0) (Eq. P4).
-  std::vector<Eigen::VectorXd> March(const Eigen::VectorXd& q0) const;
+  // q(psi_k), k = 0..K (psi_K = 2 pi), from q(0) (Eq. P4): column k.
+  Eigen::MatrixXd March(const Eigen::VectorXd& q0) const;
 };
+
+// exp(Omega_k) of intervals k = 0..K-1 of length h from A = [A1_0, A2_0, A1_1, ...], B at
+// their Gauss points (2K matrices), balanced once for all as ComputePropagators (work on
+// the stack for a few states). Column j of `A` is the j-th matrix, n x n column-major; the
+// exponentials go to *e (g empty).
+void MagnusPropagators(const Eigen::MatrixXd& A, int n, double h, Propagators* e);
+std::vector<Eigen::MatrixXd> MagnusPropagators(const std::vector<Eigen::MatrixXd>& A, double h);
 
 // B and f at many azimuths at once: column j of *entries is [vec(B(psi_j)); f(psi_j)]
 // (B column-major, n^2 + n rows; the f rows are ignored for a homogeneous problem).

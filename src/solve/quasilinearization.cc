@@ -97,8 +97,15 @@ class Linearization {
       Eigen::MatrixXd B(n_, n_);
       Eigen::VectorXd f(n_);
       const auto psi = PeriodicInterpolant::Azimuths(samples);
+      // q^k and q^k' at the samples at once (the numbers of about_.Evaluate).
+      Eigen::MatrixXd q_at, qdot_at;
+      if (!about_.empty()) about_.EvaluateAt(psi, &q_at, &qdot_at);
       for (int j = 0; j < samples; ++j) {
-        Direct(psi[j], &B, &f);
+        if (!about_.empty()) {
+          q_ = q_at.col(j);
+          qdot_ = qdot_at.col(j);
+        }
+        DirectAbout(psi[j], &B, &f);
         table.col(j).head(n_ * n_) = Eigen::Map<const Eigen::VectorXd>(B.data(), n_ * n_);
         table.col(j).tail(n_) = f;
       }
@@ -294,7 +301,7 @@ class Linearization {
   PeriodicInterpolant Table(int samples) {
     if (!table_.empty()) {
       const int b = n_ * n_;
-      if (jumps_.empty()) return PeriodicInterpolant(table_.sample_matrix().topRows(b));
+      if (jumps_.empty()) return table_.TopRows(b);
       return PeriodicInterpolant(table_.sample_matrix().topRows(b), jumps_, jump_values_.topRows(b),
                                  slope_values_.topRows(b));
     }
@@ -314,6 +321,11 @@ class Linearization {
   // (F - dF/dq q^k - dF/dq' q^k').
   void Direct(double psi, Eigen::MatrixXd* B, Eigen::VectorXd* f) {
     if (!about_.empty()) about_.Evaluate(psi, &q_, &qdot_);
+    DirectAbout(psi, B, f);
+  }
+
+  // Direct with q^k(psi), q^k'(psi) in q_, qdot_.
+  void DirectAbout(double psi, Eigen::MatrixXd* B, Eigen::VectorXd* f) {
     system_.Evaluate(psi, q_, qdot_, &F_, &dFdq_, &dFdqdot_);
     ++evaluations_;
     ROTORAERO_ASSERT(F_.size() == n_ && dFdq_.rows() == n_ && dFdq_.cols() == n_);
@@ -519,8 +531,8 @@ std::optional<SolverSummary> SingularityOfEq16(const FloquetResult& floquet, dou
 struct PropagatorSolution {
   SolverSummary status;  // converged: q computed
   FloquetResult floquet;
-  std::vector<Eigen::VectorXd> q;  // q(2 pi k / K), k = 0..K
-  std::vector<double> kinks;       // where each saltation's jump has moved q's kink (Eq. P8)
+  Eigen::MatrixXd q;          // column k: q(2 pi k / K), k = 0..K
+  std::vector<double> kinks;  // where each saltation's jump has moved q's kink (Eq. P8)
 };
 
 // The largest move of a kink by Eq. (P8) taken as it is (rad); a larger one stays put.
@@ -571,7 +583,7 @@ PropagatorSolution SolveByPropagators(const LinearSamples& Bf, int n, int interv
     mapped.push_back(e);
   }
   // qbar(2 pi) from qbar(0) = 0 (Eq. P4), then Eq. (16).
-  const Eigen::VectorXd qbar = p.March(Eigen::VectorXd::Zero(n)).back();
+  const Eigen::VectorXd qbar = p.March(Eigen::VectorXd::Zero(n)).rightCols<1>();
   if (auto singular = SingularityOfEq16(out.floquet, accuracy, "propagator accuracy")) {
     out.status = *singular;
     return out;
@@ -579,8 +591,7 @@ PropagatorSolution SolveByPropagators(const LinearSamples& Bf, int n, int interv
   const Eigen::MatrixXd I_minus_phi =
       Eigen::MatrixXd::Identity(n, n) -
       (saltations.empty() ? out.floquet.transition : p.Monodromy());  // cheap to redo
-  const std::vector<Eigen::VectorXd> q =
-      p.March(Eigen::PartialPivLU<Eigen::MatrixXd>(I_minus_phi).solve(qbar));
+  Eigen::MatrixXd q = p.March(Eigen::PartialPivLU<Eigen::MatrixXd>(I_minus_phi).solve(qbar));
   // q's kink moves by -gradient . (q(psi-) - about), from q(psi+) (Eq. P8).
   for (std::size_t c = 0; c < saltations.size(); ++c) {
     const Saltation& m = saltations[c];
@@ -588,17 +599,22 @@ PropagatorSolution SolveByPropagators(const LinearSamples& Bf, int n, int interv
       out.kinks.push_back(m.psi);
       continue;
     }
-    const double a = m.gradient.dot(q[mapped[c]] - m.about) / (1.0 + m.gradient.dot(m.rate));
+    const double a = m.gradient.dot(q.col(static_cast<Eigen::Index>(mapped[c])) - m.about) /
+                     (1.0 + m.gradient.dot(m.rate));
     out.kinks.push_back(std::isfinite(a) && std::abs(a) < kMaxKinkMove ? m.psi - a : m.psi);
   }
   // The equal ends among `ends` (IntervalEnds keeps their values exactly).
-  out.q.reserve(intervals + 1);
-  std::size_t i = 0;
-  for (int k = 0; k <= intervals; ++k) {
-    const double node = k == intervals ? 2.0 * kPi : 2.0 * kPi * k / intervals;
-    while (i < ends.size() && ends[i] != node) ++i;
-    ROTORAERO_ASSERT(i < ends.size());
-    out.q.push_back(q[i]);
+  if (static_cast<int>(ends.size()) == intervals + 1) {
+    out.q = std::move(q);
+  } else {
+    out.q.resize(n, intervals + 1);
+    std::size_t i = 0;
+    for (int k = 0; k <= intervals; ++k) {
+      const double node = k == intervals ? 2.0 * kPi : 2.0 * kPi * k / intervals;
+      while (i < ends.size() && ends[i] != node) ++i;
+      ROTORAERO_ASSERT(i < ends.size());
+      out.q.col(k) = q.col(static_cast<Eigen::Index>(i));
+    }
   }
   out.status.SetConverged("");
   return out;
@@ -697,8 +713,8 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
           solution = solve(2 * K);
           K *= 2;
           if (!solution.status.converged()) break;
-          const double dq = (solution.q.front() - coarse.q.front()).lpNorm<Eigen::Infinity>() /
-                            (solution.q.front().lpNorm<Eigen::Infinity>() + options.ode.tolerance);
+          const double dq = (solution.q.col(0) - coarse.q.col(0)).lpNorm<Eigen::Infinity>() /
+                            (solution.q.col(0).lpNorm<Eigen::Infinity>() + options.ode.tolerance);
           const double de =
               TrustedExponentChange(solution.floquet.exponents, coarse.floquet.exponents);
           if (std::max(dq, de) / 15.0 <= options.propagator_accuracy) break;
@@ -713,7 +729,7 @@ QuasilinearizationReport SolvePeriodicResponse(const PeriodicSystem& system,
       }
       it.exponents = floquet.exponents;
       const int every = intervals / stored;
-      for (int j = 0; j < stored; ++j) samples.col(j) = solution.q[j * every];
+      for (int j = 0; j < stored; ++j) samples.col(j) = solution.q.col(j * every);
       kinks = std::move(solution.kinks);
     } else {
       // Phi^k(2 pi) of Eq. (9), Eqs. (10)-(14).

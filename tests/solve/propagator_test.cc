@@ -59,8 +59,8 @@ TEST(PropagatorTest, ConstantForcingGivesTheExactParticularSolution) {
   const Eigen::MatrixXd E = (2.0 * kPi * A).exp();
   const Eigen::VectorXd exact = A.inverse() * (E - Eigen::MatrixXd::Identity(2, 2)) * c;
   const auto q = p.March(Eigen::VectorXd::Zero(2));
-  ASSERT_EQ(q.size(), 17u);
-  EXPECT_LT((q.back() - exact).norm(), 1e-12);
+  ASSERT_EQ(q.cols(), 17);
+  EXPECT_LT((q.col(16) - exact).norm(), 1e-12);
   EXPECT_LT((p.Monodromy() - E).norm(), 1e-12);
 }
 
