@@ -438,7 +438,8 @@ std::vector<CaseKey> MakeCaseKeys() {
                "full table (the paper's start; `rotoraero paper` uses it); `\"plain-table\"` "
                "the first iterations on the plain table of `samples` until the response "
                "changes by less than 0.5, then the full table from that response "
-               "([solvers.md](solvers.md#plain-table-start)); `\"auto\"`: `\"plain-table\"` "
+               "([solvers.md](solvers.md#quasilinearization-solveperiodicresponse), \"Plain-table "
+               "start\"); `\"auto\"`: `\"plain-table\"` "
                "in modal coordinates, `\"rigid\"` in nodal ones"),
       // [trim]
       Row("trim.type", EnumMember<TrimType>([](auto& c) -> auto& { return c.trim.type; },
