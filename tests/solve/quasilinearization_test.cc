@@ -252,13 +252,26 @@ TEST(QuasilinearizationTest, SingularMonodromyIsReportedInAnyScaling) {
   }
 }
 
-// q' = -(1 + chi) q + chi, chi = 1 where the switching function s = sin psi + 1/2 is
-// negative (7 pi / 6 < psi < 11 pi / 6), else 0: B and f jump at both ends. The exponent
-// is the mean of B, -1 - 1/3, and the periodic solution is piecewise exponential.
-class SwitchedDecay : public PeriodicSystemWithJacobians {
+// A scalar system whose loads switch where s = sin psi + 1/2 changes sign: chi = 1 for
+// 7 pi / 6 < psi < 11 pi / 6, else 0.
+class SineSwitched : public PeriodicSystemWithJacobians {
  public:
   int size() const override { return 1; }
   int num_switches() const override { return 1; }
+  static double Chi(double psi) { return std::sin(psi) + 0.5 < 0.0 ? 1.0 : 0.0; }
+
+ protected:
+  void DoSwitches(double psi, const Eigen::VectorXd&, const Eigen::VectorXd&,
+                  Eigen::VectorXd* s) const override {
+    *s = Eigen::VectorXd::Constant(1, std::sin(psi) + 0.5);
+  }
+};
+
+// q' = -(1 + chi) q + chi, chi = 1 where the switching function s = sin psi + 1/2 is
+// negative (7 pi / 6 < psi < 11 pi / 6), else 0: B and f jump at both ends. The exponent
+// is the mean of B, -1 - 1/3, and the periodic solution is piecewise exponential.
+class SwitchedDecay : public SineSwitched {
+ public:
   static constexpr double kA = 7.0 * kPi / 6.0, kB = 11.0 * kPi / 6.0;
   static double Exact(double psi) {
     const double e2 = std::exp(-2.0 * (kB - kA)), tail = std::exp(-(2.0 * kPi - kB));
@@ -273,14 +286,10 @@ class SwitchedDecay : public PeriodicSystemWithJacobians {
   void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd&,
                            Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
                            Eigen::MatrixXd* dFdqdot) const override {
-    const double chi = std::sin(psi) + 0.5 < 0.0 ? 1.0 : 0.0;
+    const double chi = Chi(psi);
     if (F) *F = Eigen::VectorXd::Constant(1, -(1.0 + chi) * q(0) + chi);
     if (dFdq) *dFdq = Eigen::MatrixXd::Constant(1, 1, -(1.0 + chi));
     if (dFdqdot) *dFdqdot = Eigen::MatrixXd::Zero(1, 1);
-  }
-  void DoSwitches(double psi, const Eigen::VectorXd&, const Eigen::VectorXd&,
-                  Eigen::VectorXd* s) const override {
-    *s = Eigen::VectorXd::Constant(1, std::sin(psi) + 0.5);
   }
 };
 
@@ -386,24 +395,16 @@ TEST(QuasilinearizationTest, JumpSamplesWhereTheModelJumps) {
 
 // q' = -(1 + chi) q - q^3 + 2 chi + cos psi, chi as in SwitchedDecay: B and f jump at
 // fixed azimuths, and the cubic term makes the iteration take several Newton steps.
-class SwitchedCubicDecay : public PeriodicSystemWithJacobians {
- public:
-  int size() const override { return 1; }
-  int num_switches() const override { return 1; }
-
+class SwitchedCubicDecay : public SineSwitched {
  protected:
   void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd&,
                            Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
                            Eigen::MatrixXd* dFdqdot) const override {
-    const double chi = std::sin(psi) + 0.5 < 0.0 ? 1.0 : 0.0, x = q(0);
+    const double chi = Chi(psi), x = q(0);
     if (F)
       *F = Eigen::VectorXd::Constant(1, -(1.0 + chi) * x - x * x * x + 2.0 * chi + std::cos(psi));
     if (dFdq) *dFdq = Eigen::MatrixXd::Constant(1, 1, -(1.0 + chi) - 3.0 * x * x);
     if (dFdqdot) *dFdqdot = Eigen::MatrixXd::Zero(1, 1);
-  }
-  void DoSwitches(double psi, const Eigen::VectorXd&, const Eigen::VectorXd&,
-                  Eigen::VectorXd* s) const override {
-    *s = Eigen::VectorXd::Constant(1, std::sin(psi) + 0.5);
   }
 };
 
@@ -447,23 +448,15 @@ TEST(QuasilinearizationTest, PlainTableStartEndsAtTheFullTablesFixedPoint) {
 // chi = 1, so the plain table's B has mean zero and Phi(2 pi) = 1 (Eq. 16 singular),
 // while the exact mean is 1/3 - 21/64 = 1/192 per rev. The failed start is abandoned:
 // the solve begins again from the rigid blade on the full table and says so.
-class PlainTableSingular : public PeriodicSystemWithJacobians {
- public:
-  int size() const override { return 1; }
-  int num_switches() const override { return 1; }
-
+class PlainTableSingular : public SineSwitched {
  protected:
   void DoEvaluateJacobians(double psi, const Eigen::VectorXd& q, const Eigen::VectorXd&,
                            Eigen::VectorXd* F, Eigen::MatrixXd* dFdq,
                            Eigen::MatrixXd* dFdqdot) const override {
-    const double b = (std::sin(psi) + 0.5 < 0.0 ? 1.0 : 0.0) - 21.0 / 64.0;
+    const double b = Chi(psi) - 21.0 / 64.0;
     if (F) *F = Eigen::VectorXd::Constant(1, b * q(0) + 1.0);
     if (dFdq) *dFdq = Eigen::MatrixXd::Constant(1, 1, b);
     if (dFdqdot) *dFdqdot = Eigen::MatrixXd::Zero(1, 1);
-  }
-  void DoSwitches(double psi, const Eigen::VectorXd&, const Eigen::VectorXd&,
-                  Eigen::VectorXd* s) const override {
-    *s = Eigen::VectorXd::Constant(1, std::sin(psi) + 0.5);
   }
 };
 
